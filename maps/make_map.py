@@ -16,6 +16,7 @@ Needs: gmt, gmt-gshhg-low (Debian), numpy, matplotlib, Pillow (the project venv 
 import argparse
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -40,9 +41,14 @@ GRID = (0x6f, 0x87, 0x9c)
 LABEL = (0x26, 0x26, 0x26)
 
 
+# GMT writes a gmt.history file into its working folder: run it in a scratch one
+SCRATCH = tempfile.mkdtemp(prefix="make_map_")
+
+
 def run(cmd):
     try:
-        return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+        return subprocess.run(cmd, check=True, capture_output=True, text=True,
+                              cwd=SCRATCH).stdout
     except FileNotFoundError:
         sys.exit("make_map.py: `gmt` not found; apt-get install gmt gmt-gshhg-low")
     except subprocess.CalledProcessError as e:
@@ -52,7 +58,7 @@ def run(cmd):
 def gshhg_version(resolution, region):
     """version of the GSHHG files GMT reads, e.g. '2.3.7' (GMT reports it when verbose)"""
     proc = subprocess.run(["gmt", "coast", region, "-D" + resolution, "-M", "-W", "-Vl"],
-                          capture_output=True, text=True)
+                          capture_output=True, text=True, cwd=SCRATCH)
     m = re.search(r"GSHHG version (\S+)", proc.stderr)
     if not m:
         sys.exit("make_map.py: GMT did not report the GSHHG version:\n" + proc.stderr)
@@ -70,7 +76,7 @@ def land_mask(resolution, region, width, height):
         raw = os.path.join(tmp, "mask.u8")
         with open(raw, "wb") as f:
             f.write(subprocess.run(["gmt", "grd2xyz", grid, "-ZTLc"], check=True,
-                                   capture_output=True).stdout)
+                                   capture_output=True, cwd=SCRATCH).stdout)
         mask = np.fromfile(raw, dtype=np.uint8)
     if mask.size != width * height:
         sys.exit("make_map.py: land mask has %d cells, expected %d x %d" % (mask.size, width, height))
@@ -103,6 +109,7 @@ def main():
                     help="GSHHG resolution (gmt-gshhg-low has c, l, i) [i]")
     ap.add_argument("--out-dir", default=os.path.dirname(os.path.abspath(__file__)))
     args = ap.parse_args()
+    args.out_dir = os.path.abspath(args.out_dir)
 
     width = (EAST - WEST) * PIXELS_PER_DEGREE
     height = (NORTH - SOUTH) * PIXELS_PER_DEGREE
@@ -157,4 +164,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    finally:
+        shutil.rmtree(SCRATCH, ignore_errors=True)

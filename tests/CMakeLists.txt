@@ -35,3 +35,7 @@ glider_test(seaglider_test glider_reference)
 if(GLIDER_BUILD_HAPTICS)
   add_subdirectory(haptics)
 endif()
+
+if(GLIDER_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
