@@ -2,8 +2,10 @@
 #include "haptics/spacemouse_device.h"
 
 #include <poll.h>
+#include <signal.h>
 #include <spnav.h>
 #include <sys/socket.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -33,6 +35,35 @@ namespace {
 constexpr int kDefaultButtons = 2;
 // libspnav's connection is process-wide: one owner at a time
 bool g_connection_taken = false;
+
+// libspnav writes to the daemon's socket while it opens; if the daemon has just gone, that
+// write would raise SIGPIPE and end the viewer. Block SIGPIPE on this thread for the call and
+// swallow one raised meanwhile, leaving the process's signal handling as it was.
+class ScopedNoSigpipe {
+ public:
+  ScopedNoSigpipe() {
+    sigemptyset(&pipe_);
+    sigaddset(&pipe_, SIGPIPE);
+    sigset_t pending;
+    sigpending(&pending);
+    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
+    blocked_ = pthread_sigmask(SIG_BLOCK, &pipe_, &old_) == 0;
+  }
+  ~ScopedNoSigpipe() {
+    if (!blocked_) return;
+    if (!was_pending_) {
+      const timespec zero = {0, 0};
+      while (sigtimedwait(&pipe_, nullptr, &zero) > 0) {
+      }
+    }
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+
+ private:
+  sigset_t pipe_, old_;
+  bool was_pending_ = false;
+  bool blocked_ = false;
+};
 
 }  // namespace
 
@@ -81,6 +112,7 @@ void SpaceMouseDevice::TryOpen() {
     state_.status = "another SpaceMouseDevice holds libspnav's connection";
     return;
   }
+  ScopedNoSigpipe no_sigpipe;
   errno = 0;
   if (spnav_open() == -1) {
     const int err = errno;
@@ -91,7 +123,6 @@ void SpaceMouseDevice::TryOpen() {
   }
   open_ = true;
   g_connection_taken = true;
-  spnav_client_name("glider-viewer");
   const int buttons = spnav_dev_buttons();
   state_.buttons.assign(buttons > 0 && buttons <= 64 ? buttons : kDefaultButtons, false);
   state_.connected = true;

@@ -2,7 +2,8 @@
 // x, y, z, rx, ry, rz (libspnav's: x right, y up, z toward the user, rotations right-handed
 // about them, unless spacenavd is configured otherwise) normalised by a full-scale count, and
 // the buttons. Poll never blocks: it drains pending events without waiting; without spacenavd
-// the device is not connected, says so in its status, and tries again at most once a second.
+// the device is not connected, says so in its status, and tries again at most once a second
+// (a successful connect waits for spacenavd's reply to libspnav's protocol request, up to 0.3 s).
 // libspnav keeps one connection per process, so make one SpaceMouseDevice at a time.
 #pragma once
 
