@@ -1,150 +1,274 @@
-// glider-viewer: the pilot's view of a glider flying in MuJoCo (after the paper's section 4):
-// four views, live plots of depth and pitch, the numeric state, and keyboard control of the
-// bladder, the movable mass and the rudder. A scripted mode renders a number of frames and saves
-// a screenshot, for tests under Xvfb.
+// glider-viewer: the pilot's simulator after López-Segovia et al. 2017, section 4. Four views of
+// the glider (the top one over a georeferenced map), live plots, the numeric state, navigation
+// marks, a control panel (set points, current, model chooser with Restart) and pilot input from
+// the keyboard, the mouse or a device (gamepad, SpaceMouse, Falcon). A scripted mode (frames,
+// input script, screenshot) runs it unattended for tests under Xvfb.
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "sim/flight.h"
-#include "sim/glider_model.h"
-#include "sim/run_log.h"
-#include "viewer/marks.h"
+#include "plugin/physics/flow.h"
+#include "plugin/physics/frames.h"
+#include "viewer/app_devices.h"
+#include "viewer/geo_map.h"
+#include "viewer/input_script.h"
+#include "viewer/model_catalog.h"
+#include "viewer/options.h"
+#include "viewer/overlays.h"
+#include "viewer/pilot_input.h"
+#include "viewer/pilot_ui.h"
 #include "viewer/png_writer.h"
-#include "viewer/replay.h"
+#include "viewer/session.h"
 #include "viewer/views.h"
 
 namespace {
 
 using glider::viewer::View;
+namespace gv = glider::viewer;
+constexpr int kViews = static_cast<int>(View::kCount);
+constexpr int kPanelWidth = 320;  // the state, mark and plot panel on the right
+constexpr int kMapGroup = 5;      // geom group of the map: drawn in the top view only
+constexpr double kRad = M_PI / 180;
 
-constexpr const char* kUsage = R"(usage: glider-viewer MODEL.xml [options]
-
-Flies a glider model (MJCF with the glider.hydro plugin) in a window.
-
-options:
-  --schedule FILE.csv       fly a glider-run schedule (pitch autopilot and all) instead of
-                            the keyboard
-  --replay RUN.csv          replay a glider-run CSV instead of flying
-  --log RUN.csv             log the flight in glider-run's columns, a row per simulated second
-  --view all|iso|top|xz|xy  views to show (default all four)
-  --marks M                 a navigation mark every M metres of track (default 25); a click on
-                            one shows the state recorded there
-  --click X,Y               scripted: click window pixel (X, Y from the top left) on the last
-                            frame, before the screenshot
-  --frames N                scripted: render N frames, then save --screenshot and exit
-  --steps-per-frame K       simulation steps per frame (default: real time at 60 frames/s)
-  --screenshot FILE.png     where the scripted mode (or the F12 key) saves the window
-  --width W --height H      window size (default 1280 x 800)
-  --help                    this text
-
-keys: Up/Down mass forward/aft, PageUp/PageDown bladder lighter/heavier, Left/Right roll the
-mass, comma/period rudder, Space pause, +/- twice or half as fast as now (from real time up to
-1000 times), 0 all views, 1-4 one view, F12 screenshot, Esc quit.
-)";
-
-struct Pilot {
-  const mjModel* m = nullptr;
-  mjData* d = nullptr;
-  glider::sim::GliderModel g;
-  bool paused = false;
-  bool all = true;
-  View single = View::kIsometric;
+struct App {
+  gv::ViewerOptions options;
+  std::unique_ptr<gv::Session> session;
+  gv::ModelCatalog catalog;
+  gv::PilotUi ui;
+  std::unique_ptr<gv::PilotInput> input;
+  std::optional<gv::MapInfo> map;
+  gv::GeoOrigin origin{0, 0};
+  bool have_origin = false;
+  gv::MapPlacement placement;
+  GLFWwindow* window = nullptr;
+  mjuiState uistate{};
+  mjvScene scn;
+  mjvOption vopt;
+  mjrContext con;
+  double zoom[kViews] = {1, 1, 1, 1};
+  mjvGLCamera view_camera[kViews];
+  mjrRect view_rect[kViews];
+  bool view_drawn[kViews] = {};
+  std::string error_box;          // shown over the views until dismissed
   bool screenshot = false;
-  int speed = 1;            // simulated seconds per real second, 1..1024
-  bool clicked = false;     // a left click waits to be resolved against the marks
-  double click_x = 0, click_y = 0;  // window pixels, top-left origin
+  std::string screenshot_path;
+  bool pick = false;              // a click in the views waits for the marks
+  double pick_x = 0, pick_y = 0;  // framebuffer pixels, bottom-up
+  int steps_requested = 0;        // single steps from the panel or the S key
+  bool reset = false, restart = false;
 };
-Pilot pilot;
-
-// moves an actuator's set point by a step, within its range
-void Nudge(int actuator, double step) {
-  if (actuator < 0) return;
-  const double lo = pilot.m->actuator_ctrlrange[2 * actuator];
-  const double hi = pilot.m->actuator_ctrlrange[2 * actuator + 1];
-  pilot.d->ctrl[actuator] = std::clamp(pilot.d->ctrl[actuator] + step * (hi - lo), lo, hi);
-}
-
-void OnMouse(GLFWwindow* window, int button, int action, int) {
-  if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
-  glfwGetCursorPos(window, &pilot.click_x, &pilot.click_y);
-  // cursor positions are in screen coordinates, the framebuffer may be denser
-  int fw, fh, ww, wh;
-  glfwGetFramebufferSize(window, &fw, &fh);
-  glfwGetWindowSize(window, &ww, &wh);
-  pilot.click_x *= static_cast<double>(fw) / ww;
-  pilot.click_y *= static_cast<double>(fh) / wh;
-  pilot.clicked = true;
-}
-
-void OnKey(GLFWwindow* window, int key, int, int action, int) {
-  if (action == GLFW_RELEASE) return;
-  switch (key) {
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, 1); break;
-    case GLFW_KEY_SPACE: pilot.paused = !pilot.paused; break;
-    case GLFW_KEY_UP: Nudge(pilot.g.mass_x, 0.02); break;
-    case GLFW_KEY_DOWN: Nudge(pilot.g.mass_x, -0.02); break;
-    case GLFW_KEY_PAGE_UP: Nudge(pilot.g.bladder, 0.05); break;
-    case GLFW_KEY_PAGE_DOWN: Nudge(pilot.g.bladder, -0.05); break;
-    case GLFW_KEY_LEFT: Nudge(pilot.g.mass_roll, -0.02); break;
-    case GLFW_KEY_RIGHT: Nudge(pilot.g.mass_roll, 0.02); break;
-    case GLFW_KEY_COMMA: Nudge(pilot.g.rudder, -0.02); break;
-    case GLFW_KEY_PERIOD: Nudge(pilot.g.rudder, 0.02); break;
-    case GLFW_KEY_0: pilot.all = true; break;
-    case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4:
-      pilot.all = false;
-      pilot.single = static_cast<View>(key - GLFW_KEY_1);
-      break;
-    case GLFW_KEY_F12: pilot.screenshot = true; break;
-    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: pilot.speed = std::min(1024, 2 * pilot.speed); break;
-    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: pilot.speed = std::max(1, pilot.speed / 2); break;
-    default: break;
-  }
-}
+App* app = nullptr;
 
 int Fail(const std::string& message, int code = 2) {
   std::fprintf(stderr, "glider-viewer: %s\n", message.c_str());
   return code;
 }
 
-// the state panel's two columns
-void StateText(const glider::sim::GliderState& s, std::string* titles, std::string* values) {
-  char buf[512];
-  *titles = "time\ndepth\nnorth / east\npitch / roll\nheading\nspeed (water)\nalpha / beta\n"
-            "m_b\nbladder\nmass r_rx / roll\nrudder\nu v w\nground N E D";
-  std::snprintf(buf, sizeof(buf),
-                "%.1f s\n%.2f m\n%.1f / %.1f m\n%.2f / %.2f deg\n%.1f deg\n%.3f m/s\n"
-                "%.2f / %.2f deg\n%+.3f kg\n%+.0f cc\n%.4f m / %.1f deg\n%.1f deg\n"
-                "%.3f %.3f %.3f\n%.3f %.3f %.3f",
-                s.t, s.depth, s.north, s.east, s.pitch_deg, s.roll_deg, s.heading_deg, s.speed,
-                s.alpha_deg, s.beta_deg, s.mb_kg, s.bladder_cc, s.rrx_m, s.gamma_deg,
-                s.rudder_deg, s.u, s.v, s.w, s.v_north, s.v_east, s.v_down);
-  *values = buf;
+// -- the current panel <-> opt.wind (ENU), in the paper's (V_c, alpha_c, beta_c)
+void CurrentToPanel() {
+  const mjtNum* w = app->session->model()->opt.wind;
+  const auto p = glider::physics::CurrentParameters(
+      glider::physics::EnuToNed(glider::physics::Vec3(w[0], w[1], w[2])));
+  app->ui.values().current[0] = p[0];
+  app->ui.values().current[1] = p[1] / kRad;
+  app->ui.values().current[2] = p[2] / kRad;
 }
 
-// the selected mark's panel: where and how the glider was there
-void MarkText(const glider::sim::GliderState& s, std::string* titles, std::string* values) {
-  char buf[256];
-  *titles = "selected mark\ntime\ndepth\nnorth / east\npitch / roll\nheading\nspeed\n"
-            "alpha / beta\nm_b";
-  std::snprintf(buf, sizeof(buf), "\n%.1f s\n%.2f m\n%.1f / %.1f m\n%.2f / %.2f deg\n%.1f deg\n"
-                "%.3f m/s\n%.2f / %.2f deg\n%+.3f kg", s.t, s.depth, s.north, s.east, s.pitch_deg,
-                s.roll_deg, s.heading_deg, s.speed, s.alpha_deg, s.beta_deg, s.mb_kg);
-  *values = buf;
+void PanelToCurrent() {
+  const mjtNum* c = app->ui.values().current;
+  const auto v = glider::physics::NedToEnu(
+      glider::physics::CurrentNed(c[0], c[1] * kRad, c[2] * kRad));
+  for (int i = 0; i < 3; ++i) app->session->model()->opt.wind[i] = v[i];
 }
 
-// the flown track as a polyline of the CB (ENU) appended to the scene
-void AddTrail(const std::vector<std::pair<double, glider::sim::GliderState>>& history,
-              double width, mjvScene* scn) {
+std::string DeviceStatus() { return app->input ? app->input->Status() : "keyboard"; }
+
+void BuildUi() {
+  gv::Session& s = *app->session;
+  app->ui.Build(s.model(), s.data(), s.glider(), app->catalog, DeviceStatus(), &app->con);
+  app->catalog.Locate(s.model_path(), &app->ui.values().glider, &app->ui.values().scene);
+  CurrentToPanel();
+  int w, h;
+  glfwGetFramebufferSize(app->window, &w, &h);
+  app->ui.Layout(&app->uistate, w, h);
+  app->ui.Update(&app->uistate, &app->con);
+}
+
+// -- events: GLFW's callbacks and the input script both come through here
+
+void UpdateMouseRect() {
+  mjuiState& st = app->uistate;
+  st.mouserect = mjr_findRect(static_cast<int>(std::lround(st.x)), static_cast<int>(std::lround(st.y)),
+                              st.nrect - 1, st.rect + 1) + 1;
+}
+
+void HandleAction(gv::PanelAction action) {
+  switch (action) {
+    case gv::PanelAction::kStep: ++app->steps_requested; break;
+    case gv::PanelAction::kReset: app->reset = true; break;
+    case gv::PanelAction::kRestart: app->restart = true; break;
+    case gv::PanelAction::kCurrentChanged: PanelToCurrent(); break;
+    default: break;
+  }
+}
+
+void HandleKey(int key) {
+  gv::PanelValues& v = app->ui.values();
+  if (!app->error_box.empty()) {
+    if (key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_SPACE) {
+      app->error_box.clear();
+    }
+    return;
+  }
+  if (app->input && app->input->keyboard().OnKey(key)) return;
+  switch (key) {
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(app->window, 1); break;
+    case GLFW_KEY_SPACE: v.run = !v.run; break;
+    case GLFW_KEY_S: ++app->steps_requested; v.run = 0; break;
+    case GLFW_KEY_R: app->reset = true; break;
+    case GLFW_KEY_TAB: app->ui.set_hidden(!app->ui.hidden()); break;
+    case GLFW_KEY_0: v.view = 0; break;
+    case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4:
+      v.view = key - GLFW_KEY_0;
+      break;
+    case GLFW_KEY_F12: app->screenshot = true; break;
+    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: v.speed_log2 = std::min(10, v.speed_log2 + 1); break;
+    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: v.speed_log2 = std::max(0, v.speed_log2 - 1); break;
+    default: return;
+  }
+  app->ui.Update(&app->uistate, &app->con);  // radio, slider and select follow
+}
+
+// (x, y): framebuffer pixels, bottom-up
+void HandleButton(bool press, double x, double y) {
+  mjuiState& st = app->uistate;
+  st.dx = x - st.x;
+  st.dy = y - st.y;
+  st.x = x;
+  st.y = y;
+  st.left = press;
+  st.button = mjBUTTON_LEFT;
+  UpdateMouseRect();
+  if (press) {
+    st.type = mjEVENT_PRESS;
+    st.doubleclick = 0;
+    st.buttontime = glfwGetTime();
+    st.dragrect = st.mouserect;
+    st.dragbutton = mjBUTTON_LEFT;
+    if (!app->error_box.empty()) {
+      app->error_box.clear();
+      st.dragrect = 0;
+      return;
+    }
+  } else {
+    st.type = mjEVENT_RELEASE;
+  }
+  if (app->ui.OwnsMouse(&st)) {
+    HandleAction(app->ui.Event(&st, &app->con));
+  } else if (press) {
+    app->pick = true;
+    app->pick_x = x;
+    app->pick_y = y;
+  }
+  if (!press) st.dragrect = st.dragbutton = 0;
+}
+
+void HandleMove(double x, double y) {
+  mjuiState& st = app->uistate;
+  if (!st.left) return;
+  st.dx = x - st.x;
+  st.dy = y - st.y;
+  st.x = x;
+  st.y = y;
+  st.type = mjEVENT_MOVE;
+  UpdateMouseRect();
+  if (app->ui.OwnsMouse(&st)) HandleAction(app->ui.Event(&st, &app->con));
+}
+
+void HandleScroll(double x, double y, double dy) {
+  mjuiState& st = app->uistate;
+  st.x = x;
+  st.y = y;
+  st.sx = 0;
+  st.sy = dy;
+  st.type = mjEVENT_SCROLL;
+  UpdateMouseRect();
+  if (st.mouserect == 1 && !app->ui.hidden()) {
+    app->ui.Event(&st, &app->con);
+    return;
+  }
+  for (int v = 0; v < kViews; ++v) {
+    const mjrRect& r = app->view_rect[v];
+    if (app->view_drawn[v] && x >= r.left && x < r.left + r.width && y >= r.bottom &&
+        y < r.bottom + r.height) {
+      // a notch zooms 20 %; the top view goes out far enough to see the whole map
+      app->zoom[v] = std::clamp(app->zoom[v] * std::pow(0.8, dy), 0.05, 2e5);
+    }
+  }
+}
+
+// GLFW gives screen coordinates, top-down; the framebuffer may be denser
+void CursorToFramebuffer(double* x, double* y) {
+  int fw, fh, ww, wh;
+  glfwGetFramebufferSize(app->window, &fw, &fh);
+  glfwGetWindowSize(app->window, &ww, &wh);
+  *x *= static_cast<double>(fw) / std::max(1, ww);
+  *y = fh - *y * static_cast<double>(fh) / std::max(1, wh);
+}
+
+void OnKey(GLFWwindow*, int key, int, int action, int) {
+  if (action != GLFW_RELEASE) HandleKey(key);
+}
+void OnButton(GLFWwindow* w, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+  double x, y;
+  glfwGetCursorPos(w, &x, &y);
+  CursorToFramebuffer(&x, &y);
+  HandleButton(action == GLFW_PRESS, x, y);
+}
+void OnMove(GLFWwindow*, double x, double y) {
+  CursorToFramebuffer(&x, &y);
+  HandleMove(x, y);
+}
+void OnScroll(GLFWwindow* w, double, double dy) {
+  double x, y;
+  glfwGetCursorPos(w, &x, &y);
+  CursorToFramebuffer(&x, &y);
+  HandleScroll(x, y, dy);
+}
+
+// script events use top-left window pixels (as screenshots show them)
+void RunScriptEvent(const gv::ScriptEvent& e, int height) {
+  const double y = height - e.y;
+  switch (e.type) {
+    case gv::ScriptEvent::Type::kKey: HandleKey(e.key); break;
+    case gv::ScriptEvent::Type::kClick:
+      HandleButton(true, e.x, y);
+      HandleButton(false, e.x, y);
+      break;
+    case gv::ScriptEvent::Type::kScroll: HandleScroll(e.x, y, e.dy); break;
+    case gv::ScriptEvent::Type::kScreenshot:
+      app->screenshot = true;
+      app->screenshot_path = e.path;
+      break;
+  }
+}
+
+// -- drawing
+
+void AddTrack(double width, mjvScene* scn) {
   const float rgba[4] = {1.0f, 0.3f, 0.2f, 1};
-  for (size_t i = 1; i < history.size() && scn->ngeom < scn->maxgeom; ++i) {
-    const auto& a = history[i - 1].second;
-    const auto& b = history[i].second;
+  const auto& track = app->session->track();
+  for (size_t i = 1; i < track.size() && scn->ngeom < scn->maxgeom; ++i) {
+    const auto& a = track[i - 1].second;
+    const auto& b = track[i].second;
     const mjtNum from[3] = {a.east, a.north, -a.depth}, to[3] = {b.east, b.north, -b.depth};
     mjvGeom* geom = scn->geoms + scn->ngeom++;
     mjv_initGeom(geom, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
@@ -153,250 +277,310 @@ void AddTrail(const std::vector<std::pair<double, glider::sim::GliderState>>& hi
   }
 }
 
+void DrawViews(const mjrRect& area) {
+  gv::Session& s = *app->session;
+  mjModel* m = s.model();
+  const int choice = app->ui.values().view;
+  const float zfar0 = m->vis.map.zfar;
+  for (int v = 0; v < kViews; ++v) {
+    const View view = static_cast<View>(v);
+    app->view_drawn[v] = choice == 0 || choice == v + 1;
+    if (!app->view_drawn[v]) continue;
+    const mjrRect rect = gv::ViewRect(view, choice == 0, area);
+    mjvCamera cam;
+    mjv_defaultCamera(&cam);
+    gv::SetupCamera(view, s.glider().hull, &cam);
+    cam.distance *= app->zoom[v];
+    // far views need the far plane beyond the camera, and the map only belongs under the top one
+    m->vis.map.zfar = std::max(zfar0, static_cast<float>(4 * cam.distance / m->stat.extent));
+    app->vopt.geomgroup[kMapGroup] = view == View::kTop;
+    mjv_updateScene(m, s.data(), &app->vopt, nullptr, &cam, mjCAT_ALL, &app->scn);
+    AddTrack(view == View::kIsometric ? 0.01 : 0.004 * cam.distance, &app->scn);
+    s.marks().Draw(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
+    mjr_render(rect, &app->scn, &app->con);
+    app->view_camera[v] = app->scn.camera[0];
+    app->view_rect[v] = rect;
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, gv::ViewName(view), nullptr, &app->con);
+    gv::DrawScaleBar(rect, gv::MetresPerPixel(app->scn.camera[0], cam.distance, rect.height),
+                     &app->con);
+  }
+  m->vis.map.zfar = zfar0;
+}
+
+void DrawPanel(const mjrRect& panel) {
+  gv::Session& s = *app->session;
+  const int plot_h = 4 * panel.height / 10, mark_h = 2 * panel.height / 10;
+  mjr_rectangle(panel, 0.05f, 0.05f, 0.08f, 1);
+  std::optional<gv::LatLonText> where;
+  if (app->have_origin) {
+    const gv::LatLon ll = gv::LocalToLatLon(app->origin, s.state().east, s.state().north);
+    where = gv::LatLonText{ll.lat_deg, ll.lon_deg};
+  }
+  std::string titles, values;
+  gv::StateText(s.state(), where, &titles, &values);
+  const mjrRect state_rect = {panel.left, plot_h + mark_h, panel.width,
+                              panel.height - plot_h - mark_h};
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, state_rect, titles.c_str(), values.c_str(), &app->con);
+  if (const glider::sim::GliderState* mark = s.marks().selected()) {
+    gv::MarkText(*mark, &titles, &values);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, {panel.left, plot_h, panel.width, mark_h},
+                titles.c_str(), values.c_str(), &app->con);
+  }
+  gv::DrawPlots(s.history(), app->ui.values().plot, {panel.left, 0, panel.width, plot_h},
+                &app->con);
+}
+
+bool WriteLayout(const std::string& path, int w, int h) {
+  const std::string tmp = path + ".partial";
+  std::ofstream out(tmp);
+  auto rect = [&](const mjrRect& r, bool top_left) {  // -> [x, y from the top, width, height]
+    const int top = top_left ? r.bottom : h - r.bottom - r.height;
+    return "[" + std::to_string(r.left) + ", " + std::to_string(top) + ", " +
+           std::to_string(r.width) + ", " + std::to_string(r.height) + "]";
+  };
+  out << "{\n  \"window\": [" << w << ", " << h << "],\n  \"panel_width\": " << kPanelWidth
+      << ",\n  \"ui_width\": " << app->ui.width() << ",\n  \"views\": {";
+  const char* names[] = {"iso", "top", "xz", "xy"};
+  bool first = true;
+  for (int v = 0; v < kViews; ++v) {
+    if (!app->view_drawn[v]) continue;
+    out << (first ? "" : ",") << "\n    \"" << names[v] << "\": " << rect(app->view_rect[v], false);
+    first = false;
+  }
+  out << "\n  },\n  \"ui\": {";
+  first = true;
+  for (const auto& [name, r] : app->ui.ItemRects(h)) {
+    out << (first ? "" : ",") << "\n    \"" << name << "\": " << rect(r, true);
+    first = false;
+  }
+  out << "\n  }\n}\n";
+  out.close();
+  if (!out) return false;
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  return !ec;
+}
+
+bool SaveScreenshot(const std::string& path, int w, int h) {
+  std::vector<unsigned char> rgb(static_cast<size_t>(3) * w * h);
+  mjr_readPixels(rgb.data(), nullptr, {0, 0, w, h}, &app->con);
+  return gv::WritePng(path, rgb.data(), w, h);
+}
+
+// a new session from the model chooser; the old one stays if the new model fails
+void Restart() {
+  const gv::PanelValues& v = app->ui.values();
+  const std::string path = app->catalog.PathFor(v.glider, v.scene);
+  if (path.empty()) {
+    app->error_box = "there is no " + app->catalog.scenes[v.scene] + " scene for " +
+                     app->catalog.gliders[v.glider] + "\n(models/scenes/README.md adds one)";
+    return;
+  }
+  std::string error;
+  auto next = gv::Session::Create(path, app->options, app->placement, &error);
+  if (!next) {
+    app->error_box = "cannot restart:\n" + error;
+    return;
+  }
+  if (app->input && !app->input->CheckModel(next->model(), &error)) {
+    app->error_box = path + ": " + error;
+    return;
+  }
+  if (app->session->logging()) {
+    if (!app->session->CloseLog(&error)) app->error_box = error;
+  }
+  app->session = std::move(next);
+  app->options.log_path.clear();  // the log kept the flight it started with
+  mjv_freeScene(&app->scn);
+  mjr_freeContext(&app->con);
+  mjv_makeScene(app->session->model(), &app->scn, 4000);
+  mjr_makeContext(app->session->model(), &app->con, mjFONTSCALE_100);
+  BuildUi();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model_path, screenshot, schedule_path, replay_path, log_path, view = "all";
-  int frames = 0, steps_per_frame = 0, width = 1280, height = 800;
-  double mark_spacing = 25, script_click_x = -1, script_click_y = -1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--schedule") {
-      schedule_path = next();
-    } else if (a == "--replay") {
-      replay_path = next();
-    } else if (a == "--log") {
-      log_path = next();
-    } else if (a == "--marks") {
-      mark_spacing = std::atof(next().c_str());
-      if (!(mark_spacing > 0)) return Fail("--marks must be a positive distance in metres");
-    } else if (a == "--click") {
-      if (std::sscanf(next().c_str(), "%lf,%lf", &script_click_x, &script_click_y) != 2) {
-        return Fail("--click needs X,Y");
-      }
-    } else if (a == "--view") {
-      view = next();
-    } else if (a == "--frames") {
-      frames = std::atoi(next().c_str());
-    } else if (a == "--steps-per-frame") {
-      steps_per_frame = std::atoi(next().c_str());
-    } else if (a == "--screenshot") {
-      screenshot = next();
-    } else if (a == "--width") {
-      width = std::atoi(next().c_str());
-    } else if (a == "--height") {
-      height = std::atoi(next().c_str());
-    } else if (!a.empty() && a[0] == '-') {
-      return Fail("unknown option " + a + " (try --help)");
-    } else {
-      model_path = a;
+  App the_app;
+  app = &the_app;
+  std::string error;
+  bool help = false;
+  auto parsed = gv::ParseOptions(argc, argv, &help, &error);
+  if (help) {
+    std::fputs(gv::Usage(), stdout);
+    return 0;
+  }
+  if (!parsed) return Fail(error);
+  app->options = *parsed;
+  gv::ViewerOptions& o = app->options;
+
+  // the map, its origin, and the models the chooser lists
+  const std::string source_dir = GLIDER_SOURCE_DIR;
+  if (o.map_path.empty()) o.map_path = gv::DefaultMapPath();
+  if (o.map_path != "none") {
+    app->map = gv::LoadMapInfo(o.map_path, &error);
+    if (!app->map) return Fail(error);
+    if (app->map->origin) {
+      app->origin = *app->map->origin;
+      app->have_origin = true;
     }
   }
-  if (model_path.empty()) return Fail("no model given (try --help)");
-  if (width < 320 || height < 240) return Fail("--width and --height must be at least 320 x 240");
-  const char* names[] = {"iso", "top", "xz", "xy"};
-  if (view != "all") {
-    const auto* it = std::find(std::begin(names), std::end(names), view);
-    if (it == std::end(names)) return Fail("--view must be all, iso, top, xz or xy");
-    pilot.all = false;
-    pilot.single = static_cast<View>(it - std::begin(names));
+  if (o.origin_lat) {
+    app->origin = {*o.origin_lat, *o.origin_lon};
+    app->have_origin = true;
   }
+  if (app->map && !app->have_origin) {
+    app->origin = {(app->map->lat_south + app->map->lat_north) / 2,
+                   (app->map->lon_west + app->map->lon_east) / 2};
+    app->have_origin = true;
+  }
+  app->placement.map = app->map ? &*app->map : nullptr;
+  app->placement.origin = app->origin;
+  app->placement.group = kMapGroup;
+  app->catalog = gv::ListModels(o.models_dir.empty() ? source_dir + "/models" : o.models_dir);
 
-  std::string error;
-  glider::sim::ModelPtr m = glider::sim::LoadModel(model_path, &error);
-  if (!m) return Fail(error);
-  auto g = glider::sim::GliderModel::Find(m.get(), &error);
-  if (!g) return Fail(model_path + ": " + error);
-  glider::sim::DataPtr d(mj_makeData(m.get()));
-  if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);
-  mj_forward(m.get(), d.get());
-  if (!replay_path.empty() && !schedule_path.empty()) {
-    return Fail("--replay and --schedule exclude each other");
+  std::vector<gv::ScriptEvent> script;
+  if (!o.script_path.empty()) {
+    auto events = gv::LoadInputScript(o.script_path, &error);
+    if (!events) return Fail(error);
+    script = std::move(*events);
   }
-  if (!replay_path.empty() && !log_path.empty()) return Fail("--log records flights, not replays");
-  std::vector<glider::sim::GliderState> replay;
-  if (!replay_path.empty()) {
-    auto rows = glider::viewer::LoadRunCsv(replay_path, &error);
-    if (!rows) return Fail(error);
-    replay = std::move(*rows);
+  app->session = gv::Session::Create(o.model_path, o, app->placement, &error);
+  if (!app->session) return Fail(error);
+  if (o.view != "all") {
+    const char* names[] = {"iso", "top", "xz", "xy"};
+    for (int v = 0; v < kViews; ++v) {
+      if (o.view == names[v]) app->ui.values().view = v + 1;
+    }
   }
-  // the log has glider-run's rows: at t = 0 and every simulated second, at the step it falls on
-  glider::sim::RunLog log;
-  if (!log_path.empty() && !log.Open(log_path, &error)) return Fail(error);
-  const long log_every = std::max(1L, std::lround(1 / m->opt.timestep));
-  long steps_done = 0;
-  auto log_row = [&] {
-    glider::sim::UpdateReadouts(m.get(), d.get());
-    log.Write(glider::sim::ReadState(m.get(), d.get(), pilot.g));
-  };
-  std::unique_ptr<glider::sim::Flight> flight;
-  if (!schedule_path.empty()) {
-    auto schedule = glider::sim::Schedule::Load(schedule_path, &error);
-    if (!schedule) return Fail(error);
-    flight = glider::sim::Flight::Create(m.get(), d.get(), schedule, {}, &error);
-    if (!flight) return Fail(error);
-  }
-  // the plan and side views look from hundreds of metres: push the far clipping plane out
-  m->vis.map.zfar = std::max(m->vis.map.zfar, static_cast<float>(5000 / m->stat.extent));
-  pilot.m = m.get();
-  pilot.d = d.get();
-  pilot.g = *g;
-  if (!log_path.empty()) log_row();
+  app->ui.values().feedback = o.force_feedback;
 
   if (!glfwInit()) return Fail("cannot open a window (no display?)", 1);
-  GLFWwindow* window = glfwCreateWindow(width, height, "glider-viewer", nullptr, nullptr);
-  if (!window) {
+  // devices after glfwInit: the gamepad reads GLFW's joystick state
+  app->input = gv::MakePilotInput(o, &error);
+  if (!app->input || !app->input->CheckModel(app->session->model(), &error)) {
+    glfwTerminate();
+    return Fail(error);
+  }
+  app->window = glfwCreateWindow(o.width, o.height, "glider-viewer", nullptr, nullptr);
+  if (!app->window) {
     glfwTerminate();
     return Fail("cannot create an OpenGL window", 1);
   }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(frames > 0 ? 0 : 1);
-  glfwSetKeyCallback(window, OnKey);
-  glfwSetMouseButtonCallback(window, OnMouse);
-  glider::viewer::NavigationMarks marks(mark_spacing);
-  mjvGLCamera view_camera[static_cast<int>(View::kCount)];
-  mjrRect view_rect[static_cast<int>(View::kCount)];
-  bool view_drawn[static_cast<int>(View::kCount)] = {};
+  glfwMakeContextCurrent(app->window);
+  glfwSwapInterval(o.frames > 0 ? 0 : 1);
+  glfwSetKeyCallback(app->window, OnKey);
+  glfwSetMouseButtonCallback(app->window, OnButton);
+  glfwSetCursorPosCallback(app->window, OnMove);
+  glfwSetScrollCallback(app->window, OnScroll);
 
-  mjvScene scn;
-  mjvOption opt;
-  mjrContext con;
-  mjv_defaultScene(&scn);
-  mjv_defaultOption(&opt);
-  mjr_defaultContext(&con);
-  mjv_makeScene(m.get(), &scn, 2000);
-  mjr_makeContext(m.get(), &con, mjFONTSCALE_100);
+  mjv_defaultScene(&app->scn);
+  mjv_defaultOption(&app->vopt);
+  mjr_defaultContext(&app->con);
+  mjv_makeScene(app->session->model(), &app->scn, 4000);
+  mjr_makeContext(app->session->model(), &app->con, mjFONTSCALE_100);
+  BuildUi();
 
-  mjvFigure fig;
-  mjv_defaultFigure(&fig);
-  std::snprintf(fig.title, sizeof(fig.title), "depth (m), pitch (deg)");
-  std::snprintf(fig.linename[0], sizeof(fig.linename[0]), "depth");
-  std::snprintf(fig.linename[1], sizeof(fig.linename[1]), "pitch");
-  fig.flg_extend = 1;
-  fig.figurergba[3] = 0.6f;
-  std::vector<std::pair<double, glider::sim::GliderState>> history;
-
-  const int real_time = std::max(1, static_cast<int>(std::lround(1 / (60 * m->opt.timestep))));
-  std::vector<unsigned char> rgb;
-  for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
-    const int per_frame = steps_per_frame > 0 ? steps_per_frame : real_time * pilot.speed;
-    if (!pilot.paused && !replay.empty()) {
-      d->time += per_frame * m->opt.timestep;
-      glider::viewer::PoseFromState(m.get(), d.get(), pilot.g,
-                                    glider::viewer::Interpolate(replay, d->time));
-    } else if (!pilot.paused) {
-      for (int k = 0; k < per_frame; ++k) {
-        if (!flight) {
-          mj_step(m.get(), d.get());
-        } else if (!flight->Step(&error)) {
-          pilot.paused = true;  // the flight stays on screen; the message says when it failed
-          std::fprintf(stderr, "glider-viewer: %s\n", error.c_str());
-          break;
-        }
-        if (!log_path.empty() && ++steps_done % log_every == 0) log_row();
-      }
-    }
-    glider::sim::GliderState s;
-    if (replay.empty()) {
-      glider::sim::UpdateReadouts(m.get(), d.get());
-      s = glider::sim::ReadState(m.get(), d.get(), pilot.g);
-    } else {
-      s = glider::viewer::Interpolate(replay, d->time);
-    }
-    if (history.empty() || s.t >= history.back().first + 1) history.push_back({s.t, s});
-    marks.Track(s);
-    const bool last = frames > 0 && frame + 1 >= frames;
-    if (last && script_click_x >= 0) {
-      pilot.clicked = true;
-      pilot.click_x = script_click_x;
-      pilot.click_y = script_click_y;
-    }
-    if (history.size() > 1000) history.erase(history.begin());
-
+  size_t next_event = 0;
+  double last_time = glfwGetTime();
+  for (int frame = 0; !glfwWindowShouldClose(app->window); ++frame) {
     int w, h;
-    glfwGetFramebufferSize(window, &w, &h);
-    const int panel = std::min(320, w / 4);
-    mjr_setBuffer(mjFB_WINDOW, &con);
-    mjr_rectangle({0, 0, w, h}, 0.1f, 0.1f, 0.15f, 1);
-    // a click from the last frame, against the views as they were drawn
-    if (pilot.clicked) {
-      pilot.clicked = false;
-      const double x = pilot.click_x, y = h - pilot.click_y;
-      for (int v = 0; v < static_cast<int>(View::kCount); ++v) {
-        const mjrRect& r = view_rect[v];
-        if (view_drawn[v] && x >= r.left && x < r.left + r.width && y >= r.bottom &&
-            y < r.bottom + r.height) {
-          marks.Pick(view_camera[v], r, x, y, 12);
+    glfwGetFramebufferSize(app->window, &w, &h);
+    app->ui.Layout(&app->uistate, w, h);
+    for (; next_event < script.size() && script[next_event].frame <= frame; ++next_event) {
+      RunScriptEvent(script[next_event], h);
+    }
+    const bool last = o.frames > 0 && frame + 1 >= o.frames;
+    if (last && o.click_x >= 0) {
+      HandleButton(true, o.click_x, h - o.click_y);
+      HandleButton(false, o.click_x, h - o.click_y);
+    }
+    if (app->restart) {
+      app->restart = false;
+      Restart();
+    }
+    gv::Session& s = *app->session;
+    if (app->reset) {
+      app->reset = false;
+      s.Reset();
+      CurrentToPanel();
+      app->ui.Update(&app->uistate, &app->con);
+    }
+
+    // pilot input, then the simulation
+    const double now = glfwGetTime();
+    app->input->Update(s.model(), s.data(), o.frames > 0 ? 1.0 / 60 : now - last_time,
+                       s.scheduled() || s.replaying());
+    last_time = now;
+    const int real_time =
+        std::max(1, static_cast<int>(std::lround(1 / (60 * s.model()->opt.timestep))));
+    int steps = app->steps_requested;
+    app->steps_requested = 0;
+    if (app->ui.values().run) {
+      steps += o.steps_per_frame > 0 ? o.steps_per_frame : real_time << app->ui.values().speed_log2;
+    }
+    if (steps > 0 && !s.Advance(steps, &error)) {
+      app->ui.values().run = 0;  // the flight stays on screen; the box says when it failed
+      app->error_box = error;
+      std::fprintf(stderr, "glider-viewer: %s\n", error.c_str());
+      app->ui.Update(&app->uistate, &app->con);
+    }
+    app->input->Feedback(s.model(), s.data(), s.glider(), app->ui.values().feedback);
+
+    // a click in the views, against the views as they were last drawn
+    if (app->pick) {
+      app->pick = false;
+      for (int v = 0; v < kViews; ++v) {
+        const mjrRect& r = app->view_rect[v];
+        if (app->view_drawn[v] && app->pick_x >= r.left && app->pick_x < r.left + r.width &&
+            app->pick_y >= r.bottom && app->pick_y < r.bottom + r.height) {
+          s.marks().Pick(app->view_camera[v], r, app->pick_x, app->pick_y, 12);
         }
       }
     }
-    for (int v = 0; v < static_cast<int>(View::kCount); ++v) {
-      const View view_v = static_cast<View>(v);
-      view_drawn[v] = pilot.all || view_v == pilot.single;
-      if (!view_drawn[v]) continue;
-      const mjrRect rect = glider::viewer::ViewRect(view_v, pilot.all, w, h, panel);
-      mjvCamera cam;
-      mjv_defaultCamera(&cam);
-      glider::viewer::SetupCamera(view_v, pilot.g.hull, &cam);
-      mjv_updateScene(m.get(), d.get(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
-      AddTrail(history, view_v == View::kIsometric ? 0.01 : 0.05 * cam.distance / 40, &scn);
-      marks.Draw(view_v == View::kIsometric ? 0.15 : 0.012 * cam.distance, &scn);
-      mjr_render(rect, &scn, &con);
-      view_camera[v] = scn.camera[0];
-      view_rect[v] = rect;
-      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, glider::viewer::ViewName(view_v), nullptr,
-                  &con);
-    }
-    // side panel: the state (top 40 %), the selected mark (next 30 %), the plot (bottom 30 %)
-    const int plot_h = 3 * h / 10, mark_h = 3 * h / 10;
-    const mjrRect side = {w - panel, plot_h + mark_h, panel, h - plot_h - mark_h};
-    const mjrRect mark_rect = {w - panel, plot_h, panel, mark_h};
-    mjr_rectangle({w - panel, plot_h, panel, h - plot_h}, 0.05f, 0.05f, 0.08f, 1);
-    std::string titles, values;
-    StateText(s, &titles, &values);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, side, titles.c_str(), values.c_str(), &con);
-    char status[64];
-    if (steps_per_frame > 0) {
-      std::snprintf(status, sizeof(status), "%s, %d steps a frame",
-                    pilot.paused ? "paused" : "scripted", steps_per_frame);
-    } else {
-      std::snprintf(status, sizeof(status), "%s, %dx real time", pilot.paused ? "paused" : "running",
-                    pilot.speed);
-    }
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, {0, 0, w - panel, h}, status, nullptr, &con);
-    if (const glider::sim::GliderState* mark = marks.selected()) {
-      MarkText(*mark, &titles, &values);
-      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, mark_rect, titles.c_str(), values.c_str(), &con);
-    }
-    fig.linepnt[0] = fig.linepnt[1] = static_cast<int>(history.size());
-    for (size_t i = 0; i < history.size(); ++i) {
-      fig.linedata[0][2 * i] = fig.linedata[1][2 * i] = static_cast<float>(history[i].first);
-      fig.linedata[0][2 * i + 1] = static_cast<float>(history[i].second.depth);
-      fig.linedata[1][2 * i + 1] = static_cast<float>(history[i].second.pitch_deg);
-    }
-    mjr_figure({w - panel, 0, panel, plot_h}, &fig, &con);
 
-    if ((pilot.screenshot || last) && !screenshot.empty()) {
-      rgb.resize(static_cast<size_t>(3) * w * h);
-      mjr_readPixels(rgb.data(), nullptr, {0, 0, w, h}, &con);
-      if (!glider::viewer::WritePng(screenshot, rgb.data(), w, h)) {
-        std::fprintf(stderr, "glider-viewer: cannot write %s\n", screenshot.c_str());
+    mjr_setBuffer(mjFB_WINDOW, &app->con);
+    mjr_rectangle({0, 0, w, h}, 0.1f, 0.1f, 0.15f, 1);
+    const int ui_w = app->ui.width();
+    const mjrRect views = {ui_w, 0, w - ui_w - kPanelWidth, h};
+    DrawViews(views);
+    DrawPanel({w - kPanelWidth, 0, kPanelWidth, h});
+    char status[160];
+    std::snprintf(status, sizeof(status), "%s, %s\n%s",
+                  app->ui.values().run ? "running" : "paused",
+                  o.steps_per_frame > 0
+                      ? (std::to_string(o.steps_per_frame) + " steps a frame").c_str()
+                      : (std::to_string(1 << app->ui.values().speed_log2) + "x real time").c_str(),
+                  s.scheduled() ? "schedule drives the actuators"
+                                : s.replaying() ? "replay" : DeviceStatus().c_str());
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, views, status, nullptr, &app->con);
+    app->ui.Refresh(&app->uistate, &app->con, DeviceStatus());
+    app->ui.Render(&app->uistate, &app->con);
+    if (!app->error_box.empty()) gv::DrawErrorBox(views, app->error_box, &app->con);
+
+    if (frame == 0 && !o.ui_layout_path.empty() && !WriteLayout(o.ui_layout_path, w, h)) {
+      return Fail("cannot write " + o.ui_layout_path, 1);
+    }
+    if (app->screenshot || last) {
+      const std::string path = app->screenshot_path.empty() ? o.screenshot : app->screenshot_path;
+      if (!path.empty() && !SaveScreenshot(path, w, h)) {
+        std::fprintf(stderr, "glider-viewer: cannot write %s\n", path.c_str());
         if (last) return 1;
       }
-      pilot.screenshot = false;
+      app->screenshot = false;
+      app->screenshot_path.clear();
     }
-    glfwSwapBuffers(window);
+    glfwSwapBuffers(app->window);
     glfwPollEvents();
     if (last) break;
   }
-  if (!log_path.empty() && !log.Commit(&error)) return Fail(error, 1);
-  mjv_freeScene(&scn);
-  mjr_freeContext(&con);
-  glfwDestroyWindow(window);
+  int code = 0;
+  if (app->session->logging() && !app->session->CloseLog(&error)) code = Fail(error, 1);
+  app->input.reset();
+  app->session.reset();
+  mjv_freeScene(&app->scn);
+  mjr_freeContext(&app->con);
+  glfwDestroyWindow(app->window);
   glfwTerminate();
-  return 0;
+  return code;
 }

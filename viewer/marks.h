@@ -25,6 +25,7 @@ class NavigationMarks {
   const sim::GliderState* selected() const {
     return selected_ >= 0 ? &marks_[selected_] : nullptr;
   }
+  double spacing() const { return spacing_; }
   // how many marks there are
   int size() const { return static_cast<int>(marks_.size()); }
 

@@ -1,12 +1,14 @@
 #include "viewer/views.h"
 
+#include <algorithm>
+
 namespace glider::viewer {
 
 const char* ViewName(View v) {
   switch (v) {
     case View::kIsometric: return "isometric";
     case View::kTop: return "top (north up)";
-    case View::kSideXZ: return "xz plane (north right, depth down)";
+    case View::kSideXZ: return "xz plane (east right, depth down)";
     case View::kPlanXY: return "xy plane (north up, east right)";
     default: return "";
   }
@@ -27,9 +29,9 @@ void SetupCamera(View v, int hull_body, mjvCamera* cam) {
       cam->azimuth = 90;
       cam->elevation = -90;
       break;
-    case View::kSideXZ:  // the paper's x (north) and z (down): looking west, north to the right
+    case View::kSideXZ:  // MuJoCo's x (east) and z: looking north, east to the right
       cam->distance = 120;
-      cam->azimuth = 180;
+      cam->azimuth = 90;
       cam->elevation = 0;
       break;
     case View::kPlanXY:  // wide plan for the track
@@ -42,13 +44,19 @@ void SetupCamera(View v, int hull_body, mjvCamera* cam) {
   }
 }
 
-mjrRect ViewRect(View v, bool all, int width, int height, int panel_width) {
-  const int w = width - panel_width;
-  if (!all) return {0, 0, w, height};
+mjrRect ViewRect(View v, bool all, const mjrRect& area) {
+  if (!all) return area;
   const int i = static_cast<int>(v);
-  const int hw = w / 2, hh = height / 2;
+  const int hw = area.width / 2, hh = area.height / 2;
   // isometric top left, top view top right, xz bottom left, xy bottom right
-  return {(i % 2) * hw, (i < 2 ? hh : 0), hw, hh};
+  return {area.left + (i % 2) * hw, area.bottom + (i < 2 ? hh : 0), hw, hh};
+}
+
+double MetresPerPixel(const mjvGLCamera& cam, double distance, int rect_height) {
+  const double frustum = cam.frustum_top - cam.frustum_bottom;
+  // orthographic: the frustum is the view's height; perspective: scale it out to the distance
+  const double height = cam.orthographic ? frustum : frustum * distance / cam.frustum_near;
+  return height / std::max(1, rect_height);
 }
 
 }  // namespace glider::viewer

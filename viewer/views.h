@@ -15,9 +15,11 @@ const char* ViewName(View v);
 // points cam at the hull for view v (orthographic for the plan and side views)
 void SetupCamera(View v, int hull_body, mjvCamera* cam);
 
-// the rectangle of view v in a window of this size: one full window, or a 2x2 quad (all = true)
-// in the part of the window left of the side panel
-mjrRect ViewRect(View v, bool all, int width, int height, int panel_width);
+// the rectangle of view v inside the views' area: all of it, or a 2x2 quad (all = true)
+mjrRect ViewRect(View v, bool all, const mjrRect& area);
+
+// metres per pixel at the tracked point of a view rendered with cam into a rect this tall
+double MetresPerPixel(const mjvGLCamera& cam, double distance, int rect_height);
 
 }  // namespace glider::viewer
 

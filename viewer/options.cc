@@ -1,0 +1,181 @@
+#include "viewer/options.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace glider::viewer {
+
+const char* Usage() {
+  return R"(usage: glider-viewer MODEL.xml [options]
+
+Flies a glider model (MJCF with the glider.hydro plugin) in a window: four views, live plots,
+the numeric state, control and current panels, a model chooser with Restart.
+
+flying:
+  --schedule FILE.csv       fly a glider-run schedule (pitch autopilot and all)
+  --replay RUN.csv          replay a glider-run CSV instead of flying
+  --log RUN.csv             log the flight in glider-run's columns, a row per simulated second
+  --current VC,A,B          initial ocean current: m/s, alpha_c and beta_c in degrees
+input devices:
+  --device NAME             keyboard (default), gamepad, spacemouse, falcon, falcon-emulator;
+                            the keyboard always works and takes over if a device is lost
+  --mapping FILE            axis mapping (haptics/README.md; default: the device's own)
+  --firmware FILE           the Falcon's firmware image (yours: it is not shipped)
+  --grip-script FILE.csv    falcon-emulator: grip positions over time (t,x,y,z in metres)
+  --force-feedback          turn force feedback on (off by default)
+views:
+  --view all|iso|top|xz|xy  views to show (default all four)
+  --map FILE.map|none       map under the top view (default maps/gulf_of_mexico.map)
+  --origin LAT,LON          latitude and longitude of the local origin (default: the map's)
+  --marks M                 a navigation mark every M metres of track (default 25)
+  --models DIR              where the model chooser looks (default the repository's models/)
+  --width W --height H      window size (default 1280 x 800)
+scripted runs (tests, demos):
+  --frames N                render N frames, then save --screenshot and exit
+  --steps-per-frame K       simulation steps per frame (default: real time at 60 frames/s)
+  --screenshot FILE.png     where the scripted mode (or the F12 key) saves the window
+  --script FILE             timed key, click, scroll and screenshot events (viewer/input_script.h)
+  --click X,Y               click window pixel (X, Y from the top left) on the last frame
+  --ui-layout FILE.json     write where every view, panel and control is, after the first frame
+  --help                    this text
+
+keys: Up/Down mass forward/aft, PageUp/PageDown bladder lighter/heavier, Left/Right roll the
+mass, comma/period rudder, Space pause, S single step, R reset, +/- twice or half as fast (1 to
+1024 times real time), 0 all views, 1-4 one view, Tab hide the control panel, F12 screenshot,
+Esc quit. Mouse: the panels' sliders and buttons; a click on a section title folds it; a click on
+a navigation mark shows the state recorded there; the wheel zooms the view under the pointer.
+)";
+}
+
+namespace {
+
+bool ParseNumber(const std::string& s, double* v) {
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return !s.empty() && *end == '\0' && std::isfinite(*v);
+}
+
+bool ParseInt(const std::string& s, int* v) {
+  char* end = nullptr;
+  const long n = std::strtol(s.c_str(), &end, 10);
+  *v = static_cast<int>(n);
+  return !s.empty() && *end == '\0';
+}
+
+}  // namespace
+
+std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std::string* error) {
+  ViewerOptions o;
+  *help = false;
+  auto fail = [&](const std::string& what) {
+    *error = what;
+    return std::nullopt;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    auto next = [&]() -> std::string { return has_value ? argv[++i] : ""; };
+    if (a == "--help" || a == "-h") {
+      *help = true;
+      return o;
+    }
+    if (a[0] == '-' && a != "--force-feedback" && !has_value) return fail(a + " needs a value");
+    if (a == "--schedule") {
+      o.schedule_path = next();
+    } else if (a == "--replay") {
+      o.replay_path = next();
+    } else if (a == "--log") {
+      o.log_path = next();
+    } else if (a == "--current") {
+      double v[3];
+      const std::string s = next();
+      char tail;
+      if (std::sscanf(s.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3 ||
+          !std::isfinite(v[0] + v[1] + v[2]) || v[0] < 0) {
+        return fail("--current needs VC,ALPHA_C_DEG,BETA_C_DEG with VC >= 0, not '" + s + "'");
+      }
+      o.current_mps = v[0];
+      o.current_alpha_deg = v[1];
+      o.current_beta_deg = v[2];
+    } else if (a == "--device") {
+      o.device = next();
+      if (o.device != "keyboard" && o.device != "gamepad" && o.device != "spacemouse" &&
+          o.device != "falcon" && o.device != "falcon-emulator") {
+        return fail("--device must be keyboard, gamepad, spacemouse, falcon or falcon-emulator");
+      }
+    } else if (a == "--mapping") {
+      o.mapping_path = next();
+    } else if (a == "--firmware") {
+      o.firmware_path = next();
+    } else if (a == "--grip-script") {
+      o.grip_script = next();
+    } else if (a == "--force-feedback") {
+      o.force_feedback = true;
+    } else if (a == "--view") {
+      o.view = next();
+      if (o.view != "all" && o.view != "iso" && o.view != "top" && o.view != "xz" &&
+          o.view != "xy") {
+        return fail("--view must be all, iso, top, xz or xy");
+      }
+    } else if (a == "--map") {
+      o.map_path = next();
+    } else if (a == "--origin") {
+      double lat, lon;
+      char tail;
+      const std::string s = next();
+      if (std::sscanf(s.c_str(), "%lf,%lf%c", &lat, &lon, &tail) != 2 || !(std::fabs(lat) < 90) ||
+          !(std::fabs(lon) <= 180)) {
+        return fail("--origin needs LAT,LON in degrees (|lat| < 90, |lon| <= 180), not '" + s +
+                    "'");
+      }
+      o.origin_lat = lat;
+      o.origin_lon = lon;
+    } else if (a == "--marks") {
+      if (!ParseNumber(next(), &o.mark_spacing) || !(o.mark_spacing > 0)) {
+        return fail("--marks must be a positive distance in metres");
+      }
+    } else if (a == "--models") {
+      o.models_dir = next();
+    } else if (a == "--click") {
+      char tail;
+      if (std::sscanf(next().c_str(), "%lf,%lf%c", &o.click_x, &o.click_y, &tail) != 2) {
+        return fail("--click needs X,Y");
+      }
+    } else if (a == "--frames") {
+      if (!ParseInt(next(), &o.frames) || o.frames < 1) return fail("--frames must be >= 1");
+    } else if (a == "--steps-per-frame") {
+      if (!ParseInt(next(), &o.steps_per_frame) || o.steps_per_frame < 1) {
+        return fail("--steps-per-frame must be >= 1");
+      }
+    } else if (a == "--screenshot") {
+      o.screenshot = next();
+    } else if (a == "--script") {
+      o.script_path = next();
+    } else if (a == "--ui-layout") {
+      o.ui_layout_path = next();
+    } else if (a == "--width") {
+      if (!ParseInt(next(), &o.width)) return fail("--width must be a whole number");
+    } else if (a == "--height") {
+      if (!ParseInt(next(), &o.height)) return fail("--height must be a whole number");
+    } else if (!a.empty() && a[0] == '-') {
+      return fail("unknown option " + a + " (try --help)");
+    } else if (o.model_path.empty()) {
+      o.model_path = a;
+    } else {
+      return fail("one model only, but got " + o.model_path + " and " + a);
+    }
+  }
+  if (o.model_path.empty()) return fail("no model given (try --help)");
+  if (o.width < 640 || o.height < 480) return fail("--width and --height must be at least 640 x 480");
+  if (!o.replay_path.empty() && !o.schedule_path.empty()) {
+    return fail("--replay and --schedule exclude each other");
+  }
+  if (!o.replay_path.empty() && !o.log_path.empty()) return fail("--log records flights, not replays");
+  if (o.device == "falcon-emulator" && o.grip_script.empty()) {
+    return fail("--device falcon-emulator needs --grip-script FILE.csv");
+  }
+  return o;
+}
+
+}  // namespace glider::viewer

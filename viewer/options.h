@@ -1,0 +1,42 @@
+// glider-viewer's command line.
+#ifndef GLIDER_VIEWER_OPTIONS_H_
+#define GLIDER_VIEWER_OPTIONS_H_
+
+#include <optional>
+#include <string>
+
+namespace glider::viewer {
+
+struct ViewerOptions {
+  std::string model_path;
+  std::string schedule_path, replay_path, log_path;
+  std::string view = "all";               // all, iso, top, xz, xy
+  double mark_spacing = 25;               // m of track between navigation marks
+  double click_x = -1, click_y = -1;      // scripted click on the last frame (top-left pixels)
+  int frames = 0;                         // scripted: frames to render, then exit
+  int steps_per_frame = 0;                // 0: real time
+  std::string screenshot;                 // PNG for the scripted mode and F12
+  std::string script_path;                // timed key, click and screenshot events
+  std::string ui_layout_path;             // writes the window's layout (JSON) after frame 1
+  int width = 1280, height = 800;
+  std::string map_path;                   // georeference sidecar (.map); "none" for no map
+  std::optional<double> origin_lat, origin_lon;  // where local (0, 0) lies on Earth
+  std::string models_dir;                 // where the model chooser looks
+  std::optional<double> current_mps;      // initial current, paper form
+  double current_alpha_deg = 0, current_beta_deg = 0;
+  std::string device = "keyboard";        // keyboard, gamepad, spacemouse, falcon, falcon-emulator
+  std::string mapping_path;               // axis mapping file (default: the device's defaults)
+  std::string firmware_path;              // Falcon firmware image (the user's own file)
+  std::string grip_script;                // falcon-emulator: grip positions over time (CSV)
+  bool force_feedback = false;
+};
+
+// the usage text
+const char* Usage();
+
+// parses argv; nullopt with a message on a usage error, and `help` set for --help
+std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std::string* error);
+
+}  // namespace glider::viewer
+
+#endif  // GLIDER_VIEWER_OPTIONS_H_

@@ -1,0 +1,102 @@
+#include "viewer/pilot_input.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "haptics/force_feedback.h"
+
+namespace glider::viewer {
+
+PilotInput::PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping)
+    : keyboard_mapping_(haptics::AxisMapping::Defaults("keyboard")),
+      device_(std::move(device)),
+      mapping_(std::move(mapping)) {}
+
+bool PilotInput::CheckModel(const mjModel* m, std::string* error) const {
+  std::vector<std::string> actuators;
+  for (int i = 0; i < m->nu; ++i) actuators.push_back(mj_id2name(m, mjOBJ_ACTUATOR, i));
+  if (!device_) return true;
+  return mapping_.Check(device_->AxisNames(), actuators, error);
+}
+
+// normalised commands of the named actuators: -1 at the low end of ctrlrange, +1 at the high end
+std::map<std::string, double> PilotInput::Commands(const mjModel* m, const mjData* d) const {
+  std::map<std::string, double> c;
+  for (int i = 0; i < m->nu; ++i) {
+    const double lo = m->actuator_ctrlrange[2 * i], hi = m->actuator_ctrlrange[2 * i + 1];
+    if (hi > lo) c[mj_id2name(m, mjOBJ_ACTUATOR, i)] = 2 * (d->ctrl[i] - lo) / (hi - lo) - 1;
+  }
+  return c;
+}
+
+void PilotInput::Update(const mjModel* m, mjData* d, double dt, bool hold) {
+  if (device_) device_->Poll();
+  std::map<std::string, double> commands = Commands(m, d);
+  const std::map<std::string, double> before = commands;
+  device_active_ = device_ && device_->State().connected;
+  keyboard_.SyncFrom(commands);
+  keyboard_.Poll();
+  if (device_active_) {
+    mapping_.Apply(device_->AxisNames(), device_->State(), dt, &commands);
+  } else {
+    keyboard_mapping_.Apply(keyboard_.AxisNames(), keyboard_.State(), dt, &commands);
+  }
+  if (hold) return;
+  for (int i = 0; i < m->nu; ++i) {
+    const char* name = mj_id2name(m, mjOBJ_ACTUATOR, i);
+    auto it = commands.find(name);
+    if (it == commands.end() || !std::isfinite(it->second) || it->second == before.at(name)) {
+      continue;  // untouched: the panel's sliders may have set it
+    }
+    const double lo = m->actuator_ctrlrange[2 * i], hi = m->actuator_ctrlrange[2 * i + 1];
+    d->ctrl[i] = lo + (std::clamp(it->second, -1.0, 1.0) + 1) / 2 * (hi - lo);
+  }
+}
+
+void GliderContactForce(const mjModel* m, const mjData* d, const sim::GliderModel& g,
+                        double force[3]) {
+  force[0] = force[1] = force[2] = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const int b1 = m->body_rootid[m->geom_bodyid[c.geom[0]]];
+    const int b2 = m->body_rootid[m->geom_bodyid[c.geom[1]]];
+    const int root = m->body_rootid[g.hull];
+    if (b1 != root && b2 != root) continue;
+    mjtNum local[6], world[3];
+    mj_contactForce(m, d, i, local);
+    // the contact frame's rows are its axes in world coordinates; the force acts on geom[1]'s
+    // body along +normal, so flip it when the glider owns geom[0]
+    mju_mulMatTVec(world, c.frame, local, 3, 3);
+    const double sign = b2 == root ? 1 : -1;
+    for (int k = 0; k < 3; ++k) force[k] += sign * world[k];
+  }
+}
+
+void PilotInput::Feedback(const mjModel* m, const mjData* d, const sim::GliderModel& g,
+                          bool enabled) {
+  if (!device_ || !device_->HasForceOutput()) return;
+  mapping_.feedback.enabled = enabled;
+  const auto names = device_->AxisNames();
+  const auto& axes_now = device_->State().axes;
+  std::array<double, 3> axes{0, 0, 0}, target{NAN, NAN, NAN}, contact{0, 0, 0};
+  const auto commands = Commands(m, d);
+  for (int k = 0; k < 3 && k < static_cast<int>(names.size()); ++k) {
+    if (k < static_cast<int>(axes_now.size())) axes[k] = axes_now[k];
+    if (auto a = mapping_.AxisFor(names[k], commands)) target[k] = *a;
+  }
+  GliderContactForce(m, d, g, contact.data());
+  device_->SetForce(device_active_ ? haptics::FeedbackForce(mapping_.feedback, axes, target,
+                                                            contact)
+                                   : std::array<double, 3>{0, 0, 0});
+}
+
+std::string PilotInput::Status() const {
+  if (!device_) return "keyboard";
+  const auto& s = device_->State();
+  if (s.connected) return device_->Name() + (s.status.empty() ? "" : " (" + s.status + ")");
+  return device_->Name() + " not connected" + (s.status.empty() ? "" : " (" + s.status + ")") +
+         ": keyboard";
+}
+
+}  // namespace glider::viewer

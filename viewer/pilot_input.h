@@ -1,0 +1,56 @@
+// Pilot input for the viewer: the keyboard plus at most one other device (gamepad, SpaceMouse,
+// Falcon), its axis mapping onto the glider's actuators, and the force fed back to the grip.
+// The other device drives while it is connected; when it is not (absent, homing, unplugged) the
+// keyboard does, starting from the commands as they are.
+#ifndef GLIDER_VIEWER_PILOT_INPUT_H_
+#define GLIDER_VIEWER_PILOT_INPUT_H_
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "haptics/axis_mapping.h"
+#include "haptics/input_device.h"
+#include "sim/glider_model.h"
+#include "viewer/keyboard_device.h"
+
+namespace glider::viewer {
+
+class PilotInput {
+ public:
+  // device may be null (keyboard only); its mapping is checked against the device's axes
+  PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping);
+
+  KeyboardDevice& keyboard() { return keyboard_; }
+  haptics::InputDevice* device() { return device_.get(); }
+  // checks the mapping's actuators against a model; false with a message naming the line
+  bool CheckModel(const mjModel* m, std::string* error) const;
+
+  // reads the devices and writes d->ctrl of the mapped actuators (unless `hold`: a schedule or
+  // replay drives them, the devices are only read); dt is the real time since the last call
+  void Update(const mjModel* m, mjData* d, double dt, bool hold);
+  // force feedback from the commands and the glider's contact force, sent to the device
+  void Feedback(const mjModel* m, const mjData* d, const sim::GliderModel& g, bool enabled);
+  // "keyboard", "falcon", "falcon lost (unplugged: ...), keyboard" ...
+  std::string Status() const;
+  // the feedback settings (the mapping's, with enabled from the command line or the panel)
+  haptics::FeedbackConfig& feedback() { return mapping_.feedback; }
+
+ private:
+  std::map<std::string, double> Commands(const mjModel* m, const mjData* d) const;
+  KeyboardDevice keyboard_;
+  haptics::AxisMapping keyboard_mapping_;
+  std::unique_ptr<haptics::InputDevice> device_;
+  haptics::AxisMapping mapping_;
+  bool device_active_ = false;
+};
+
+// the glider's total contact force (world frame, N): what the seafloor or surface pushes with
+void GliderContactForce(const mjModel* m, const mjData* d, const sim::GliderModel& g,
+                        double force[3]);
+
+}  // namespace glider::viewer
+
+#endif  // GLIDER_VIEWER_PILOT_INPUT_H_

@@ -1,0 +1,126 @@
+#include "viewer/session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "viewer/options.h"
+#include "viewer/replay.h"
+
+namespace glider::viewer {
+
+std::unique_ptr<Session> Session::Create(const std::string& model_path,
+                                         const ViewerOptions& options, const MapPlacement& map,
+                                         std::string* error) {
+  std::unique_ptr<Session> s(new Session());
+  s->path_ = model_path;
+  s->marks_ = NavigationMarks(options.mark_spacing);
+  s->m_ = LoadModelWithMap(model_path, map.map, map.origin, map.z_m, map.group, error);
+  if (!s->m_) return nullptr;
+  if (map.map) {
+    // the map spans a sea: MuJoCo's extent would grow to match and every near plane, light and
+    // marker scaled from it would go with it. The glider's own scene keeps its own extent.
+    sim::ModelPtr bare = sim::LoadModel(model_path, error);
+    if (!bare) return nullptr;
+    s->m_->stat.extent = bare->stat.extent;
+    for (int i = 0; i < 3; ++i) s->m_->stat.center[i] = bare->stat.center[i];
+  }
+  auto g = sim::GliderModel::Find(s->m_.get(), error);
+  if (!g) {
+    *error = model_path + ": " + *error;
+    return nullptr;
+  }
+  s->g_ = *g;
+  s->d_.reset(mj_makeData(s->m_.get()));
+  if (!s->d_) {
+    *error = model_path + ": cannot allocate mjData";
+    return nullptr;
+  }
+  if (!options.replay_path.empty()) {
+    auto rows = LoadRunCsv(options.replay_path, error);
+    if (!rows) return nullptr;
+    if (rows->empty()) {
+      *error = options.replay_path + ": no rows to replay";
+      return nullptr;
+    }
+    s->replay_ = std::move(*rows);
+  }
+  sim::FlightOptions flight_options;
+  flight_options.current_mps = options.current_mps;
+  flight_options.current_alpha_deg = options.current_alpha_deg;
+  flight_options.current_beta_deg = options.current_beta_deg;
+  std::optional<sim::Schedule> schedule;
+  if (!options.schedule_path.empty()) {
+    schedule = sim::Schedule::Load(options.schedule_path, error);
+    if (!schedule) return nullptr;
+  }
+  // without a schedule the Flight still sets the initial conditions and the current, and
+  // checks every step for divergence
+  s->scheduled_ = schedule.has_value();
+  s->flight_ = sim::Flight::Create(s->m_.get(), s->d_.get(), schedule, flight_options, error);
+  if (!s->flight_) return nullptr;
+  // the plan and side views look from far away: push the far clipping plane out
+  s->m_->vis.map.zfar = std::max(s->m_->vis.map.zfar, static_cast<float>(5000 / s->m_->stat.extent));
+  if (!options.log_path.empty()) {
+    if (!s->log_.Open(options.log_path, error)) return nullptr;
+    s->log_open_ = true;
+  }
+  s->log_every_ = std::max(1L, std::lround(1 / s->m_->opt.timestep));
+  s->Record();
+  if (s->log_open_) s->log_.Write(s->state_);
+  return s;
+}
+
+Session::~Session() {
+  std::string ignored;
+  CloseLog(&ignored);
+}
+
+bool Session::CloseLog(std::string* error) {
+  if (!log_open_) return true;
+  log_open_ = false;
+  return log_.Commit(error);
+}
+
+void Session::Record() {
+  if (replay_.empty()) {
+    sim::UpdateReadouts(m_.get(), d_.get());
+    state_ = sim::ReadState(m_.get(), d_.get(), g_);
+  } else {
+    state_ = Interpolate(replay_, d_->time);
+  }
+  if (!track_.empty() && state_.t < track_.back().first) track_.clear();
+  if (track_.empty() || state_.t >= track_.back().first + 1) track_.push_back({state_.t, state_});
+  if (track_.size() > 5000) track_.erase(track_.begin());
+  marks_.Track(state_);
+  history_.Add(state_);
+}
+
+bool Session::Advance(int steps, std::string* error) {
+  if (!replay_.empty()) {
+    d_->time += steps * m_->opt.timestep;
+    PoseFromState(m_.get(), d_.get(), g_, Interpolate(replay_, d_->time));
+  } else {
+    for (int k = 0; k < steps; ++k) {
+      if (!flight_->Step(error)) return false;
+      if (log_open_ && ++steps_done_ % log_every_ == 0) {
+        sim::UpdateReadouts(m_.get(), d_.get());
+        log_.Write(sim::ReadState(m_.get(), d_.get(), g_));
+      }
+    }
+  }
+  Record();
+  return true;
+}
+
+void Session::Reset() {
+  flight_->Reset();
+  if (!replay_.empty()) d_->time = 0;
+  track_.clear();
+  marks_ = NavigationMarks(marks_.spacing());
+  history_.Clear();
+  std::string ignored;
+  CloseLog(&ignored);  // the log holds one flight from its start: it ends at a reset
+  Record();
+}
+
+}  // namespace glider::viewer

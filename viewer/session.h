@@ -1,0 +1,86 @@
+// One flight in the viewer: the model and data, the schedule or replay it follows, its log, its
+// track, marks and plot history. The model chooser's Restart builds a new session; Reset puts
+// this one back to its initial conditions.
+#ifndef GLIDER_VIEWER_SESSION_H_
+#define GLIDER_VIEWER_SESSION_H_
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "sim/flight.h"
+#include "sim/glider_model.h"
+#include "sim/run_log.h"
+#include "viewer/geo_map.h"
+#include "viewer/marks.h"
+#include "viewer/plot_vars.h"
+
+namespace glider::viewer {
+
+struct ViewerOptions;
+struct MapInfo;
+
+// the map under the top view, where it lies, and the geom group that shows it
+struct MapPlacement {
+  const MapInfo* map = nullptr;  // none
+  GeoOrigin origin{0, 0};
+  double z_m = -2000;            // below any glider and seafloor we fly
+  int group = 5;
+};
+
+class Session {
+ public:
+  // loads the model (with the map, if any) and the schedule or replay; null with a message
+  static std::unique_ptr<Session> Create(const std::string& model_path,
+                                         const ViewerOptions& options, const MapPlacement& map,
+                                         std::string* error);
+  ~Session();
+
+  // advances `steps` steps (or the replay clock by as much); false with a message if the
+  // flight diverged (the session then stays where it was)
+  bool Advance(int steps, std::string* error);
+  // back to the initial conditions; the track, marks and plots start again
+  void Reset();
+  // after Advance: the pilot's state now, recorded in the track, marks and plots
+  const sim::GliderState& state() const { return state_; }
+  // ends the log (committing what was flown); false with a message if it cannot be written
+  bool CloseLog(std::string* error);
+  bool logging() const { return log_open_; }
+
+  mjModel* model() const { return m_.get(); }
+  mjData* data() const { return d_.get(); }
+  const sim::GliderModel& glider() const { return g_; }
+  const std::string& model_path() const { return path_; }
+  bool scheduled() const { return scheduled_; }
+  bool replaying() const { return !replay_.empty(); }
+  const std::vector<std::pair<double, sim::GliderState>>& track() const { return track_; }
+  NavigationMarks& marks() { return marks_; }
+  const PlotHistory& history() const { return history_; }
+
+ private:
+  Session() : marks_(25) {}
+  void Record();
+
+  std::string path_;
+  sim::ModelPtr m_;
+  sim::DataPtr d_;
+  sim::GliderModel g_;
+  std::unique_ptr<sim::Flight> flight_;  // with or without a schedule
+  bool scheduled_ = false;
+  std::vector<sim::GliderState> replay_;
+  sim::RunLog log_;
+  bool log_open_ = false;
+  long log_every_ = 1, steps_done_ = 0;
+  sim::GliderState state_;
+  std::vector<std::pair<double, sim::GliderState>> track_;  // one point a simulated second
+  NavigationMarks marks_;
+  PlotHistory history_;
+};
+
+
+}  // namespace glider::viewer
+
+#endif  // GLIDER_VIEWER_SESSION_H_
