@@ -62,10 +62,11 @@ const char* DefaultText(const std::string& kind) {
            "axis right_x rudder position dead_zone=0.1\n";
   }
   if (kind == "spacemouse") {
+    // libspnav's frame: x right, y up, z away from the user (see spacemouse.map)
     return "device spacemouse\n"
-           "axis z mass_x rate rate=0.25 dead_zone=0.1 invert\n"
+           "axis z mass_x rate rate=0.25 dead_zone=0.1\n"
            "axis y bladder rate rate=0.25 dead_zone=0.1\n"
-           "axis rz mass_roll position dead_zone=0.1\n"
+           "axis rz mass_roll position dead_zone=0.1 invert\n"
            "axis ry rudder position dead_zone=0.1 invert\n";
   }
   if (kind == "keyboard") {

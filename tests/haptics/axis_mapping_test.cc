@@ -300,6 +300,26 @@ TEST(AxisMapping, FalconDefaultSigns) {
   EXPECT_LT(c["mass_roll"], 0.0);
 }
 
+TEST(AxisMapping, GamepadAndSpaceMouseDefaultSigns) {
+  // gamepad: left stick pulled back (+y) and right (+x); right stick pulled back and right
+  const AxisMapping pad = AxisMapping::Defaults("gamepad");
+  std::map<std::string, double> c;
+  pad.Apply({"left_x", "left_y", "right_x", "right_y"}, Axes({1, 1, 1, 1}), 1.0, &c);
+  EXPECT_LT(c["mass_x"], 0.0);     // nose up
+  EXPECT_LT(c["mass_roll"], 0.0);  // roll to starboard
+  EXPECT_GT(c["rudder"], 0.0);     // turn to starboard
+  EXPECT_GT(c["bladder"], 0.0);    // lighter
+  // SpaceMouse (libspnav: z away from the user): pushed away, lifted, tilted right (rz > 0),
+  // twisted clockwise from above (ry < 0)
+  const AxisMapping mouse = AxisMapping::Defaults("spacemouse");
+  c.clear();
+  mouse.Apply({"x", "y", "z", "rx", "ry", "rz"}, Axes({0, 1, 1, 0, -1, 1}), 1.0, &c);
+  EXPECT_GT(c["mass_x"], 0.0);     // nose down
+  EXPECT_GT(c["bladder"], 0.0);    // lighter
+  EXPECT_LT(c["mass_roll"], 0.0);  // roll to starboard
+  EXPECT_GT(c["rudder"], 0.0);     // turn to starboard
+}
+
 TEST(AxisMapping, FormatParsesBack) {
   for (const std::string kind : {"falcon", "gamepad", "spacemouse", "keyboard"}) {
     const AxisMapping m = AxisMapping::Defaults(kind);
