@@ -1,10 +1,11 @@
 // A 3Dconnexion SpaceMouse through spacenavd and libspnav 1.0 (AF_UNIX protocol): six axes
 // x, y, z, rx, ry, rz as libspnav reports them (x right, y up, z away from the user, each
 // rotation by the right-hand rule about its axis, unless spacenavd is configured otherwise)
-// normalised by a full-scale count, and the buttons. Poll never blocks: it drains pending events without waiting; without spacenavd
-// the device is not connected, says so in its status, and tries again at most once a second
-// (a successful connect waits for spacenavd's reply to libspnav's protocol request, up to 0.3 s).
-// libspnav keeps one connection per process, so make one SpaceMouseDevice at a time.
+// normalised by a full-scale count, and the buttons. Poll never blocks: it drains pending
+// events without waiting. Without spacenavd the device is not connected, says so in its status,
+// and tries again at most once a second (a successful connect waits for spacenavd's reply to
+// libspnav's protocol request, up to 0.3 s). libspnav keeps one connection per process, so make
+// one SpaceMouseDevice at a time.
 #pragma once
 
 #include <array>

@@ -170,7 +170,8 @@ TEST(FalconKinematics, MotorCommandsAreClampedAndSafe) {
 TEST(FalconKinematics, WorkspaceAxes) {
   const auto centre = NormalizedAxes(kWorkspaceCentre);
   for (double a : centre) EXPECT_NEAR(a, 0.0, 1e-12);
-  const Vec3 corner = kWorkspaceCentre + Vec3(kWorkspaceHalf, -kWorkspaceHalf, 0.5 * kWorkspaceHalf);
+  const Vec3 corner =
+      kWorkspaceCentre + Vec3(kWorkspaceHalf, -kWorkspaceHalf, 0.5 * kWorkspaceHalf);
   const auto axes = NormalizedAxes(corner);
   EXPECT_NEAR(axes[0], 1.0, 1e-12);
   EXPECT_NEAR(axes[1], -1.0, 1e-12);

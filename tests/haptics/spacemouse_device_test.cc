@@ -80,7 +80,8 @@ class FakeDaemon {
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
     std::strncpy(addr.sun_path, path_.c_str(), sizeof addr.sun_path - 1);
-    ok_ = listen_fd_ >= 0 && bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
+    ok_ = listen_fd_ >= 0 &&
+          bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
           listen(listen_fd_, 1) == 0;
   }
   ~FakeDaemon() {
