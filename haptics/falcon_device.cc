@@ -52,6 +52,15 @@ std::unique_ptr<FalconDevice> FalconDevice::Open(std::unique_ptr<usb::UsbTranspo
   }
   std::unique_ptr<FalconDevice> device(new FalconDevice(std::move(transport), options));
   device->thread_ = std::thread([raw = device.get()] { raw->Run(); });
+  // the first reply (or the loop giving up) before State() means anything
+  const auto deadline = Clock::now() + std::chrono::milliseconds(200);
+  while (Clock::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(device->mutex_);
+      if (device->stats_.replies > 0 || !device->connected_) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   device->Poll();
   return device;
 }
