@@ -47,6 +47,26 @@ TEST(FalconKinematics, CentreIsSymmetric) {
   EXPECT_LT(theta[0], kPi / 2);
 }
 
+TEST(FalconKinematics, InverseMatchesTheHalfAngleRecipe) {
+  // reference angles worked out separately (a Python script, not this code) with FALCON.md's
+  // recipe: theta3 from acos, theta1 = 2 atan(t) with t the "-" root of the half-angle quadratic
+  struct Case {
+    Vec3 p;
+    Vec3 theta_deg;
+  };
+  const Case cases[] = {
+      {{0, 0, 0.125}, {27.709291549585664, 27.709291549585664, 27.709291549585664}},
+      {{0.03, 0.03, 0.095}, {-3.140084266934023, -4.8927462970609295, 42.26168366473017}},
+      {{-0.03, -0.03, 0.155}, {70.58635415641254, 72.35485422736083, 34.85001465956214}},
+      {{0, 0, 0.17}, {66.75614135320359, 66.75614135320359, 66.75614135320359}},
+  };
+  for (const Case& c : cases) {
+    Vec3 theta;
+    ASSERT_TRUE(InverseKinematics(c.p, &theta)) << c.p.transpose();
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(theta[i] * 180.0 / kPi, c.theta_deg[i], 1e-9);
+  }
+}
+
 TEST(FalconKinematics, InverseForwardRoundTripOverGrid) {
   int n = 0;
   for (const Vec3& p : Grid()) {
