@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "haptics/falcon_emulator.h"
 #include "haptics/falcon_firmware.h"
 #include "haptics/falcon_protocol.h"
 #include "haptics/ftdi.h"
@@ -68,6 +69,27 @@ std::unique_ptr<FalconDevice> FalconDevice::Open(std::unique_ptr<usb::UsbTranspo
 std::unique_ptr<FalconDevice> FalconDevice::OpenUsb(const FalconOptions& options,
                                                     std::string* error) {
   return Open(std::make_unique<usb::LibusbTransport>(), options, error);
+}
+
+std::unique_ptr<FalconDevice> FalconDevice::OpenEmulated(const std::string& script_csv,
+                                                         const FalconOptions& options,
+                                                         std::string* error,
+                                                         const EmulatorOptions* emulator_options) {
+  EmulatorOptions emulated;
+  if (emulator_options != nullptr) {
+    emulated = *emulator_options;
+  } else {
+    emulated.firmware_running = true;
+    emulated.start_homed = true;
+  }
+  std::unique_ptr<FalconEmulator> emulator;
+  if (script_csv.empty()) {
+    emulator = std::make_unique<FalconEmulator>(emulated);
+  } else {
+    emulator = FalconEmulator::FromScript(script_csv, error, emulated);
+    if (!emulator) return nullptr;
+  }
+  return Open(std::move(emulator), options, error);
 }
 
 FalconDevice::FalconDevice(std::unique_ptr<usb::UsbTransport> transport,
@@ -257,7 +279,9 @@ void FalconDevice::Run() {
     next_tick += period;
     if (next_tick < now - period) next_tick = now;
     while (!stop_ && Clock::now() < next_tick) {
-      std::this_thread::sleep_until(std::min(next_tick, Clock::now() + std::chrono::milliseconds(20)));
+      // in short naps, so that stopping never waits for a long period
+      std::this_thread::sleep_until(
+          std::min(next_tick, Clock::now() + std::chrono::milliseconds(20)));
     }
   }
   // leave the motors at rest when we still can

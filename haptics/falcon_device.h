@@ -22,6 +22,8 @@
 
 namespace haptics::falcon {
 
+struct EmulatorOptions;
+
 struct FalconOptions {
   // the firmware image to upload if none is running (nvent_firmware.bin or test_firmware.bin,
   // supplied by the user; see haptics/FALCON-DRIVER.md)
@@ -61,6 +63,15 @@ class FalconDevice : public haptics::InputDevice {
                                             const FalconOptions& options, std::string* error);
   // Open() on a LibusbTransport: the real Falcon
   static std::unique_ptr<FalconDevice> OpenUsb(const FalconOptions& options, std::string* error);
+  // Open() on a FalconEmulator whose grip follows a CSV script (t,x,y,z[,buttons], see
+  // falcon_emulator.h; empty: a grip resting at the workspace centre). Without
+  // emulator_options the emulated Falcon has firmware running and is homed, so it starts at
+  // once. Null with *error ("file:line: ...") on a bad script.
+  static std::unique_ptr<FalconDevice> OpenEmulated(const std::string& script_csv,
+                                                    const FalconOptions& options,
+                                                    std::string* error,
+                                                    const EmulatorOptions* emulator_options =
+                                                        nullptr);
   // stops the thread (promptly, also after an unplug), zeroes the motors, closes the transport
   ~FalconDevice() override;
   FalconDevice(const FalconDevice&) = delete;

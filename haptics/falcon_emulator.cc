@@ -541,7 +541,8 @@ bool FalconEmulator::WriteSyntheticFirmware(const std::string& path, size_t size
                                             std::string* error) {
   const std::vector<uint8_t> image = SyntheticFirmware(size);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(image.data()), static_cast<std::streamsize>(image.size()));
+  out.write(reinterpret_cast<const char*>(image.data()),
+            static_cast<std::streamsize>(image.size()));
   if (!out) {
     *error = path + ": cannot write the synthetic firmware";
     return false;

@@ -128,7 +128,9 @@ void LibusbTransport::Close() {
 }
 
 Status LibusbTransport::ControlOut(uint8_t request, uint16_t value, int timeout_ms) {
-  if (handle_ == nullptr) return Status::Error(ErrorKind::kIo, "control request on a closed device");
+  if (handle_ == nullptr) {
+    return Status::Error(ErrorKind::kIo, "control request on a closed device");
+  }
   int rc = libusb_control_transfer(handle_, kVendorOutRequestType, request, value, /*wIndex=*/0,
                                    nullptr, 0, static_cast<unsigned>(timeout_ms));
   char what[48];

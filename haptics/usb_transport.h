@@ -52,7 +52,9 @@ struct Status {
 
   bool ok() const { return kind == ErrorKind::kNone; }
   static Status Ok() { return Status{}; }
-  static Status Error(ErrorKind kind, std::string detail) { return Status{kind, std::move(detail)}; }
+  static Status Error(ErrorKind kind, std::string detail) {
+    return Status{kind, std::move(detail)};
+  }
   // "access denied: ..." (or "ok")
   std::string ToString() const {
     if (detail.empty()) return ErrorKindName(kind);

@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include "haptics/falcon_emulator.h"
@@ -24,6 +26,10 @@ constexpr double kPositionTolerance = 5e-4;
 std::string TempPath(const std::string& name) {
   return ::testing::TempDir() + "falcon_dev_" + std::to_string(getpid()) + "_" + name;
 }
+
+constexpr std::array<int16_t, 3> kRest = {0, 0, 0};
+
+bool Near(const Vec3& a, const Vec3& b) { return (a - b).norm() < kPositionTolerance; }
 
 double ElapsedMs(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -87,7 +93,7 @@ TEST(FalconDevice, PositionFollowsTheEmulatedGrip) {
                           Vec3(0.01, -0.028, 0.100), Vec3(-0.03, -0.03, 0.155)};
   for (const Vec3& target : targets) {
     emulator->SetGripPosition(target);
-    EXPECT_TRUE(WaitFor([&] { return (device->GripPosition() - target).norm() < kPositionTolerance; }))
+    EXPECT_TRUE(WaitFor([&] { return Near(device->GripPosition(), target); }))
         << "target " << target.transpose() << " got " << device->GripPosition().transpose();
     device->Poll();
     const DeviceState& state = device->State();
@@ -154,10 +160,11 @@ TEST(FalconDevice, HomingSequence) {
   // all the way in: homed, the pilot's LEDs, forces flow
   emulator->SetGripPosition(Vec3(0, 0, 0.125));
   ASSERT_TRUE(WaitFor([&] { return device->Homed(); }));
-  ASSERT_TRUE(WaitFor([&] { return emulator->Snapshot().flags == (kFlagLedGreen | kFlagLedBlue); }));
+  ASSERT_TRUE(
+      WaitFor([&] { return emulator->Snapshot().flags == (kFlagLedGreen | kFlagLedBlue); }));
   device->Poll();
   EXPECT_EQ(device->State().status, "");
-  EXPECT_TRUE(WaitFor([&] { return emulator->Snapshot().motor != std::array<int16_t, 3>{0, 0, 0}; }));
+  EXPECT_TRUE(WaitFor([&] { return emulator->Snapshot().motor != kRest; }));
 }
 
 TEST(FalconDevice, NoHomingRequired) {
@@ -400,13 +407,101 @@ TEST(FalconDevice, ClosingLeavesTheMotorsAtRest) {
   auto device = FalconDevice::Open(std::make_unique<Borrowed>(&emulator), FastOptions(), &error);
   ASSERT_NE(device, nullptr) << error;
   device->SetForce({0, 0, -3});
-  ASSERT_TRUE(WaitFor([&] { return emulator.Snapshot().motor != std::array<int16_t, 3>{0, 0, 0}; }));
+  ASSERT_TRUE(WaitFor([&] { return emulator.Snapshot().motor != kRest; }));
   const auto start = Clock::now();
   device.reset();
   EXPECT_LT(ElapsedMs(start), 200.0);
   const EmulatorSnapshot snapshot = emulator.Snapshot();
   EXPECT_EQ(snapshot.motor, (std::array<int16_t, 3>{0, 0, 0}));
   EXPECT_FALSE(snapshot.open);
+}
+
+TEST(FalconDevice, OpenEmulatedFromAGripScript) {
+  const std::string script = TempPath("emulated.csv");
+  {
+    std::ofstream out(script);
+    out << "t,x,y,z\n0,0.01,0.0,0.125\n";
+  }
+  std::string error;
+  auto device = FalconDevice::OpenEmulated(script, FastOptions(), &error);
+  ASSERT_NE(device, nullptr) << error;
+  EXPECT_TRUE(WaitFor([&] { return Near(device->GripPosition(), Vec3(0.01, 0, 0.125)); }));
+  device->Poll();
+  EXPECT_TRUE(device->State().connected);
+  EXPECT_EQ(device->State().status, "");  // homed from the start
+  EXPECT_NEAR(device->State().axes[0], 1.0 / 3.0, 0.02);
+  device.reset();
+  // a bad script names its file and line
+  {
+    std::ofstream out(script);
+    out << "t,x,y,z\n0,0.01,0.0\n";
+  }
+  EXPECT_EQ(FalconDevice::OpenEmulated(script, FastOptions(), &error), nullptr);
+  EXPECT_NE(error.find(script + ":2:"), std::string::npos) << error;
+  std::remove(script.c_str());
+  // no script: a grip resting at the centre
+  device = FalconDevice::OpenEmulated("", FastOptions(), &error);
+  ASSERT_NE(device, nullptr) << error;
+  EXPECT_TRUE(Near(device->GripPosition(), kWorkspaceCentre));
+}
+
+// answers every write with well-formed frames holding random counts and status bits
+class RandomFrames : public usb::UsbTransport {
+ public:
+  usb::Status Open(uint16_t, uint16_t) override { return usb::Status::Ok(); }
+  void Close() override {}
+  bool IsOpen() const override { return true; }
+  usb::Status ControlOut(uint8_t, uint16_t, int) override { return usb::Status::Ok(); }
+  usb::Status BulkWrite(const uint8_t*, size_t size, size_t* written, int) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::uniform_int_distribution<int> count(-32768, 32767), status(0, 0x7F);
+    ReplyFrame reply;
+    for (auto& c : reply.encoder) c = static_cast<int16_t>(count(rng_));
+    const int bits = status(rng_);
+    reply.buttons = bits & 0xF;
+    reply.homed = (bits >> 4) | (rng_() % 2 ? kAllHomed : 0);
+    const Frame frame = EncodeReply(reply);
+    pending_.insert(pending_.end(), frame.begin(), frame.end());
+    *written = size;
+    return usb::Status::Ok();
+  }
+  usb::Status BulkRead(uint8_t* data, size_t capacity, size_t* received, int) override {
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    std::lock_guard<std::mutex> lock(mutex_);
+    data[0] = 0x01;
+    data[1] = 0x60;
+    size_t n = std::min({pending_.size(), capacity - 2, size_t{62}});
+    std::copy_n(pending_.begin(), n, data + 2);
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+    *received = n + 2;
+    return usb::Status::Ok();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::mt19937 rng_{3};
+  std::deque<uint8_t> pending_;
+};
+
+TEST(FalconDevice, NoNanFromNonsenseCounts) {
+  std::string error;
+  auto device = FalconDevice::Open(std::make_unique<RandomFrames>(), FastOptions(), &error);
+  ASSERT_NE(device, nullptr) << error;
+  device->SetForce({1, -2, 3});
+  for (int i = 0; i < 100; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    device->Poll();
+    ASSERT_TRUE(device->State().connected);
+    for (double axis : device->State().axes) {
+      ASSERT_TRUE(std::isfinite(axis));
+      ASSERT_LE(std::abs(axis), 1.0);
+    }
+    ASSERT_TRUE(device->GripPosition().allFinite());
+  }
+  EXPECT_GT(device->Stats().replies, 50u);
+  std::printf("random counts: %llu replies, %llu gave no position\n",
+              static_cast<unsigned long long>(device->Stats().replies),
+              static_cast<unsigned long long>(device->Stats().fk_failures));
 }
 
 }  // namespace

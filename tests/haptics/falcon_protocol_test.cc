@@ -13,7 +13,9 @@ std::string Text(const Frame& frame) { return std::string(frame.begin(), frame.e
 
 Frame FromText(const std::string& text) {
   Frame frame{};
-  for (size_t i = 0; i < kFrameSize && i < text.size(); ++i) frame[i] = static_cast<uint8_t>(text[i]);
+  for (size_t i = 0; i < kFrameSize && i < text.size(); ++i) {
+    frame[i] = static_cast<uint8_t>(text[i]);
+  }
   return frame;
 }
 
