@@ -269,7 +269,8 @@ usb::Status FalconEmulator::ControlOut(uint8_t request, uint16_t value, int /*ti
       if (state_.mode == EmulatorMode::kLoading && value == ftdi::kDivisor1M5) {
         const auto& image = state_.image;
         const bool key = image.size() >= 2 && image[0] == kImageKey[0] && image[1] == kImageKey[1];
-        if (key && !options_.reject_firmware) {
+        // an upload whose echo was garbled stands for line noise: its image does not run
+        if (key && !options_.reject_firmware && !corrupt_this_upload_) {
           state_.mode = EmulatorMode::kRunning;
           ++state_.uploads_run;
           commands_.Reset();

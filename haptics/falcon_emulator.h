@@ -13,7 +13,7 @@
 //   9600 8N1 with DTR high and RTS low after that reset (section 1(a));
 // - the boot ROM's 'A' autobaud echo at divisor 0x15 and its echo of every image byte
 //   (section 2); model: the image ends when the host switches to divisor 0x0002, and runs if it
-//   starts 0xAA 0x08;
+//   starts 0xAA 0x08 and its echo was not garbled by an injected fault;
 // - the running firmware (section 3): one reply frame per command frame, the encoder counts
 //   from the simulated grip position through InverseKinematics and AnglesToEncoder, the grip
 //   buttons, and the homed flags; model: while the homing bit is set, once the grip has been

@@ -184,13 +184,18 @@ TEST_F(FirmwareTest, RetriesRecoverFromFlakyLoads) {
   EXPECT_TRUE(emulator->IsOpen());
 }
 
-TEST_F(FirmwareTest, EchoCheckCanBeSwitchedOff) {
+TEST_F(FirmwareTest, WithoutTheEchoCheckAGarbledLoadShowsAsRejected) {
+  // the emulator lets a garbled upload not run; unchecked, that is only seen when no frames come
   EmulatorOptions options;
-  options.bad_echo_uploads = -1;
+  options.bad_echo_uploads = 1;
   auto emulator = OpenEmulator(options);
   FirmwareOptions fast = Fast();
   fast.check_echo = false;
-  EXPECT_TRUE(EnsureFirmware(emulator.get(), path_, fast).ok());
+  FirmwareResult result = EnsureFirmware(emulator.get(), path_, fast);
+  ASSERT_TRUE(result.ok()) << result.ToString();
+  EXPECT_EQ(result.upload_tries, 2);
+  EXPECT_EQ(emulator->Snapshot().uploads_started, 2);
+  EXPECT_EQ(emulator->Snapshot().uploads_run, 1);
 }
 
 TEST_F(FirmwareTest, HandshakeNeverAnswered) {
