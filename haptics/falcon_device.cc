@@ -173,7 +173,8 @@ void FalconDevice::Run() {
       std::chrono::duration<double>(1.0 / options_.loop_hz));
   const auto no_reply_limit = std::chrono::milliseconds(std::max(1, options_.no_reply_timeout_ms));
 
-  Vec3 position = kWorkspaceCentre;  // FALCON.md section 4: first guess near (0, 0, 0.08..0.125)
+  // the first FK guess: the workspace centre (FALCON.md section 4 names (0, 0, 0.08))
+  Vec3 position = kWorkspaceCentre;
   bool homed = false;
   auto next_tick = Clock::now();
   auto last_reply = Clock::now();
