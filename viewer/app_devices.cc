@@ -1,6 +1,64 @@
 #include "viewer/app_devices.h"
 
+#ifdef GLIDER_HAVE_DEVICES
+#include "haptics/gamepad_device.h"
+#include "haptics/spacemouse_device.h"
+#endif
+#ifdef GLIDER_HAVE_FALCON
+#include "haptics/falcon_device.h"
+#include "haptics/falcon_emulator.h"
+#endif
+
 namespace glider::viewer {
+
+namespace {
+
+// the device --device names; null with a message if it is not there
+std::unique_ptr<haptics::InputDevice> OpenDevice(const ViewerOptions& o, std::string* error) {
+  std::unique_ptr<haptics::InputDevice> device;
+#ifdef GLIDER_HAVE_DEVICES
+  if (o.device == "gamepad") device = std::make_unique<haptics::GamepadDevice>();
+  if (o.device == "spacemouse") device = std::make_unique<haptics::SpaceMouseDevice>();
+#endif
+#ifdef GLIDER_HAVE_FALCON
+  haptics::falcon::FalconOptions falcon;
+  falcon.firmware_path = o.firmware_path;
+  if (o.device == "falcon") {
+    auto f = haptics::falcon::FalconDevice::OpenUsb(falcon, error);
+    if (!f) {
+      *error = "falcon: " + *error;
+      return nullptr;
+    }
+    device = std::move(f);
+  }
+  if (o.device == "falcon-emulator") {
+    // with a firmware file the emulated Falcon starts cold, as a real one after power-up:
+    // the file is uploaded and the grip script has to home it; without one it is ready
+    haptics::falcon::EmulatorOptions cold;
+    auto f = haptics::falcon::FalconDevice::OpenEmulated(
+        o.grip_script, falcon, error, o.firmware_path.empty() ? nullptr : &cold);
+    if (!f) {
+      *error = "falcon-emulator: " + *error;
+      return nullptr;
+    }
+    device = std::move(f);
+  }
+#endif
+  if (!device) {
+    *error = "--device " + o.device + " is not built into this viewer (see haptics/README.md)";
+    return nullptr;
+  }
+  device->Poll();
+  const haptics::DeviceState& s = device->State();
+  // the Falcon may still need homing: it is there, the keyboard flies until it is homed
+  if (!s.connected && o.device != "falcon" && o.device != "falcon-emulator") {
+    *error = o.device + ": " + (s.status.empty() ? std::string("not connected") : s.status);
+    return nullptr;
+  }
+  return device;
+}
+
+}  // namespace
 
 std::unique_ptr<PilotInput> MakePilotInput(const ViewerOptions& options, std::string* error) {
   haptics::AxisMapping mapping = haptics::AxisMapping::Defaults(options.device);
@@ -11,8 +69,8 @@ std::unique_ptr<PilotInput> MakePilotInput(const ViewerOptions& options, std::st
   }
   std::unique_ptr<haptics::InputDevice> device;
   if (options.device != "keyboard") {
-    *error = "--device " + options.device + " is not built into this viewer";
-    return nullptr;
+    device = OpenDevice(options, error);
+    if (!device) return nullptr;
   }
   return std::make_unique<PilotInput>(std::move(device), std::move(mapping));
 }

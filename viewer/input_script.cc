@@ -3,6 +3,8 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -69,6 +71,11 @@ std::optional<std::vector<ScriptEvent>> LoadInputScript(const std::string& path,
     } else if (verb == "click") {
       e.type = ScriptEvent::Type::kClick;
       if (!number_arg(&e.x) || !number_arg(&e.y)) return fail("click needs X Y (pixels)");
+    } else if (verb == "drag") {
+      e.type = ScriptEvent::Type::kDrag;
+      if (!number_arg(&e.x) || !number_arg(&e.y) || !number_arg(&e.x2) || !number_arg(&e.y2)) {
+        return fail("drag needs X1 Y1 X2 Y2 (pixels)");
+      }
     } else if (verb == "scroll") {
       e.type = ScriptEvent::Type::kScroll;
       if (!number_arg(&e.x) || !number_arg(&e.y) || !number_arg(&e.dy)) {
@@ -77,8 +84,11 @@ std::optional<std::vector<ScriptEvent>> LoadInputScript(const std::string& path,
     } else if (verb == "screenshot") {
       e.type = ScriptEvent::Type::kScreenshot;
       if (!(words >> e.path)) return fail("screenshot needs a file name");
+    } else if (verb == "layout") {
+      e.type = ScriptEvent::Type::kLayout;
+      if (!(words >> e.path)) return fail("layout needs a file name");
     } else {
-      return fail("unknown event '" + verb + "' (key, click, scroll or screenshot)");
+      return fail("unknown event '" + verb + "' (key, click, drag, scroll, screenshot or layout)");
     }
     std::string extra;
     if (words >> extra) return fail("unexpected '" + extra + "' at the end of the line");

@@ -6,8 +6,11 @@
 //                             RIGHT PAGE_UP PAGE_DOWN SPACE ENTER ESCAPE TAB COMMA PERIOD EQUAL
 //                             MINUS HOME END F1..F12
 //   FRAME click X Y           left click at window pixel (X, Y), origin top left
+//   FRAME drag X1 Y1 X2 Y2    press at (X1, Y1), move to (X2, Y2), release there (sliders, the
+//                             model chooser's lists)
 //   FRAME scroll X Y DY       mouse wheel DY notches at (X, Y)
 //   FRAME screenshot FILE     save the window as a PNG
+//   FRAME layout FILE         write where every view and control is (JSON, as --ui-layout)
 #ifndef GLIDER_VIEWER_INPUT_SCRIPT_H_
 #define GLIDER_VIEWER_INPUT_SCRIPT_H_
 
@@ -18,12 +21,13 @@
 namespace glider::viewer {
 
 struct ScriptEvent {
-  enum class Type { kKey, kClick, kScroll, kScreenshot };
+  enum class Type { kKey, kClick, kDrag, kScroll, kScreenshot, kLayout };
   int frame = 0;
   Type type = Type::kKey;
   int key = 0;              // GLFW key code
   double x = 0, y = 0, dy = 0;
-  std::string path;         // screenshot file
+  double x2 = 0, y2 = 0;     // drag end
+  std::string path;         // screenshot or layout file
 };
 
 // events sorted by frame; nullopt with "FILE:LINE: what" on a bad line

@@ -19,6 +19,7 @@
 #include "viewer/app_devices.h"
 #include "viewer/geo_map.h"
 #include "viewer/input_script.h"
+#include "viewer/map_inset.h"
 #include "viewer/model_catalog.h"
 #include "viewer/options.h"
 #include "viewer/overlays.h"
@@ -56,9 +57,11 @@ struct App {
   mjvGLCamera view_camera[kViews];
   mjrRect view_rect[kViews];
   bool view_drawn[kViews] = {};
+  std::unique_ptr<gv::MapInset> inset;  // locator map in the top view
   std::string error_box;          // shown over the views until dismissed
   bool screenshot = false;
   std::string screenshot_path;
+  std::string layout_path;         // the layout is written after this frame is drawn
   bool pick = false;              // a click in the views waits for the marks
   double pick_x = 0, pick_y = 0;  // framebuffer pixels, bottom-up
   int steps_requested = 0;        // single steps from the panel or the S key
@@ -253,7 +256,13 @@ void RunScriptEvent(const gv::ScriptEvent& e, int height) {
       HandleButton(true, e.x, y);
       HandleButton(false, e.x, y);
       break;
+    case gv::ScriptEvent::Type::kDrag:
+      HandleButton(true, e.x, y);
+      HandleMove(e.x2, height - e.y2);
+      HandleButton(false, e.x2, height - e.y2);
+      break;
     case gv::ScriptEvent::Type::kScroll: HandleScroll(e.x, y, e.dy); break;
+    case gv::ScriptEvent::Type::kLayout: app->layout_path = e.path; break;
     case gv::ScriptEvent::Type::kScreenshot:
       app->screenshot = true;
       app->screenshot_path = e.path;
@@ -295,6 +304,9 @@ void DrawViews(const mjrRect& area) {
     m->vis.map.zfar = std::max(zfar0, static_cast<float>(4 * cam.distance / m->stat.extent));
     app->vopt.geomgroup[kMapGroup] = view == View::kTop;
     mjv_updateScene(m, s.data(), &app->vopt, nullptr, &cam, mjCAT_ALL, &app->scn);
+    // plan and side views gain nothing from shadows and reflections, which cost the most in
+    // software rendering
+    app->scn.flags[mjRND_SHADOW] = app->scn.flags[mjRND_REFLECTION] = view == View::kIsometric;
     AddTrack(view == View::kIsometric ? 0.01 : 0.004 * cam.distance, &app->scn);
     s.marks().Draw(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
     mjr_render(rect, &app->scn, &app->con);
@@ -303,13 +315,21 @@ void DrawViews(const mjrRect& area) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, gv::ViewName(view), nullptr, &app->con);
     gv::DrawScaleBar(rect, gv::MetresPerPixel(app->scn.camera[0], cam.distance, rect.height),
                      &app->con);
+    if (view == View::kTop && app->inset && !app->inset->empty() && app->have_origin &&
+        rect.width > 2 * app->inset->width()) {
+      app->inset->Draw(rect.left + rect.width - app->inset->width() - 8,
+                       rect.bottom + rect.height - app->inset->height() - 8,
+                       gv::LocalToLatLon(app->origin, s.state().east, s.state().north), &app->con);
+    }
   }
   m->vis.map.zfar = zfar0;
 }
 
-void DrawPanel(const mjrRect& panel) {
+// the right panel: the state (top 42 %), the plots (the rest); the selected mark's state goes
+// over the bottom-left corner of the views
+void DrawPanel(const mjrRect& panel, const mjrRect& views) {
   gv::Session& s = *app->session;
-  const int plot_h = 4 * panel.height / 10, mark_h = 2 * panel.height / 10;
+  const int plot_h = 58 * panel.height / 100;
   mjr_rectangle(panel, 0.05f, 0.05f, 0.08f, 1);
   std::optional<gv::LatLonText> where;
   if (app->have_origin) {
@@ -318,12 +338,11 @@ void DrawPanel(const mjrRect& panel) {
   }
   std::string titles, values;
   gv::StateText(s.state(), where, &titles, &values);
-  const mjrRect state_rect = {panel.left, plot_h + mark_h, panel.width,
-                              panel.height - plot_h - mark_h};
+  const mjrRect state_rect = {panel.left, plot_h, panel.width, panel.height - plot_h};
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, state_rect, titles.c_str(), values.c_str(), &app->con);
   if (const glider::sim::GliderState* mark = s.marks().selected()) {
     gv::MarkText(*mark, &titles, &values);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, {panel.left, plot_h, panel.width, mark_h},
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, {views.left, 40, views.width, views.height},
                 titles.c_str(), values.c_str(), &app->con);
   }
   gv::DrawPlots(s.history(), app->ui.values().plot, {panel.left, 0, panel.width, plot_h},
@@ -338,7 +357,17 @@ bool WriteLayout(const std::string& path, int w, int h) {
     return "[" + std::to_string(r.left) + ", " + std::to_string(top) + ", " +
            std::to_string(r.width) + ", " + std::to_string(r.height) + "]";
   };
-  out << "{\n  \"window\": [" << w << ", " << h << "],\n  \"panel_width\": " << kPanelWidth
+  auto quoted_list = [](const std::vector<std::string>& items) {
+    std::string s = "[";
+    for (size_t i = 0; i < items.size(); ++i) s += (i ? ", \"" : "\"") + items[i] + "\"";
+    return s + "]";
+  };
+  out << "{\n  \"model\": \"" << app->session->model_path() << "\",\n  \"time\": "
+      << app->session->data()->time << ",\n  \"gliders\": "
+      << quoted_list(app->catalog.gliders) << ",\n  \"scenes\": "
+      << quoted_list(app->catalog.scenes) << ",\n  \"error\": \""
+      << (app->error_box.empty() ? "" : "shown") << "\",\n  \"window\": [" << w << ", " << h
+      << "],\n  \"panel_width\": " << kPanelWidth
       << ",\n  \"ui_width\": " << app->ui.width() << ",\n  \"views\": {";
   const char* names[] = {"iso", "top", "xz", "xy"};
   bool first = true;
@@ -395,6 +424,7 @@ void Restart() {
   mjr_freeContext(&app->con);
   mjv_makeScene(app->session->model(), &app->scn, 4000);
   mjr_makeContext(app->session->model(), &app->con, mjFONTSCALE_100);
+  app->inset = std::make_unique<gv::MapInset>(app->session->model(), app->placement.map, 160);
   BuildUi();
 }
 
@@ -479,6 +509,7 @@ int main(int argc, char** argv) {
   mjr_defaultContext(&app->con);
   mjv_makeScene(app->session->model(), &app->scn, 4000);
   mjr_makeContext(app->session->model(), &app->con, mjFONTSCALE_100);
+  app->inset = std::make_unique<gv::MapInset>(app->session->model(), app->placement.map, 160);
   BuildUi();
 
   size_t next_event = 0;
@@ -544,7 +575,7 @@ int main(int argc, char** argv) {
     const int ui_w = app->ui.width();
     const mjrRect views = {ui_w, 0, w - ui_w - kPanelWidth, h};
     DrawViews(views);
-    DrawPanel({w - kPanelWidth, 0, kPanelWidth, h});
+    DrawPanel({w - kPanelWidth, 0, kPanelWidth, h}, views);
     char status[160];
     std::snprintf(status, sizeof(status), "%s, %s\n%s",
                   app->ui.values().run ? "running" : "paused",
@@ -558,8 +589,10 @@ int main(int argc, char** argv) {
     app->ui.Render(&app->uistate, &app->con);
     if (!app->error_box.empty()) gv::DrawErrorBox(views, app->error_box, &app->con);
 
-    if (frame == 0 && !o.ui_layout_path.empty() && !WriteLayout(o.ui_layout_path, w, h)) {
-      return Fail("cannot write " + o.ui_layout_path, 1);
+    if (frame == 0 && !o.ui_layout_path.empty()) app->layout_path = o.ui_layout_path;
+    if (!app->layout_path.empty()) {
+      if (!WriteLayout(app->layout_path, w, h)) return Fail("cannot write " + app->layout_path, 1);
+      app->layout_path.clear();
     }
     if (app->screenshot || last) {
       const std::string path = app->screenshot_path.empty() ? o.screenshot : app->screenshot_path;

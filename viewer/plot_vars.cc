@@ -38,7 +38,9 @@ void DrawPlots(const PlotHistory& history, const int selected[kPlotVariables], c
   int count = 0;
   for (int i = 0; i < kPlotVariables; ++i) count += selected[i] != 0;
   if (count == 0 || rect.height < 20) return;
-  const int h = rect.height / count;
+  // the bottom figure also carries the time axis labels: give it their room on top
+  constexpr int kAxisRoom = 36;
+  const int h = (rect.height - kAxisRoom) / count;
   // mjvFigure is large: keep one and refill it for each variable
   static mjvFigure fig;
   int slot = 0;
@@ -50,7 +52,11 @@ void DrawPlots(const PlotHistory& history, const int selected[kPlotVariables], c
     const PlotVariable& v = kVariables[i];
     mjv_defaultFigure(&fig);
     std::snprintf(fig.title, sizeof(fig.title), "%s (%s)", v.name, v.unit);
-    std::snprintf(fig.xlabel, sizeof(fig.xlabel), "%s", slot == count - 1 ? "time (s)" : "");
+    // time labels under the last figure only: the others keep their height for the curve
+    const bool bottom = slot == count - 1;
+    std::snprintf(fig.xlabel, sizeof(fig.xlabel), "%s", bottom ? "time (s)" : "");
+    fig.flg_ticklabel[0] = bottom;
+    fig.gridsize[1] = 3;
     fig.flg_extend = 1;
     fig.figurergba[3] = 0.6f;
     fig.linergb[0][0] = 1.0f;
@@ -61,7 +67,9 @@ void DrawPlots(const PlotHistory& history, const int selected[kPlotVariables], c
       fig.linedata[0][2 * k] = static_cast<float>(samples[first + k].t);
       fig.linedata[0][2 * k + 1] = static_cast<float>(v.read(samples[first + k]));
     }
-    mjr_figure({rect.left, rect.bottom + rect.height - (slot + 1) * h, rect.width, h}, &fig, con);
+    const int top = rect.bottom + rect.height - slot * h;
+    const int height = bottom ? top - rect.bottom : h;
+    mjr_figure({rect.left, top - height, rect.width, height}, &fig, con);
     ++slot;
   }
 }

@@ -1,4 +1,7 @@
-"""glider-viewer for real under Xvfb: screenshots checked by their pixels."""
+"""glider-viewer for real under Xvfb: scripted input, screenshots checked by their pixels, and the
+layout the viewer reports (--ui-layout / `layout` script events) to find its views and controls."""
+import csv
+import json
 import os
 import subprocess
 
@@ -9,89 +12,141 @@ import pytest
 import glidersim
 
 VIEWER = glidersim.repo_path("build", "bin", "glider-viewer")
+RUNNER = glidersim.repo_path("build", "bin", "glider-run")
 SLOCUM = glidersim.repo_path("models", "slocum_paper", "slocum_paper.xml")
 CYCLE = glidersim.repo_path("missions", "paper_cycle.csv")
 needs_display = pytest.mark.skipif(not os.environ.get("DISPLAY"),
                                    reason="needs an X display (run under xvfb-run)")
 
 
-def shot(tmp_path, name, *args):
-    out = tmp_path / name
-    r = subprocess.run([VIEWER, SLOCUM, "--schedule", CYCLE, "--screenshot", str(out), *args],
-                       capture_output=True, text=True, timeout=180)
-    assert r.returncode == 0, r.stderr
-    return mpimg.imread(out)[:, :, :3]  # rows top-down, floats in 0..1
+def viewer(tmp_path, *args, script=None, model=SLOCUM, name="shot", check=True):
+    """runs the viewer; returns (image rows top-down as floats 0..1, final layout, process)"""
+    out, layout = tmp_path / f"{name}.png", tmp_path / f"{name}.json"
+    cmd = [VIEWER, model, "--screenshot", str(out), *args]
+    if script is not None:
+        lines = list(script) + [f"{frame_count(args) - 1} layout {layout}"]
+        path = tmp_path / f"{name}.script"
+        path.write_text("\n".join(lines) + "\n")
+        cmd += ["--script", str(path)]
+    else:
+        cmd += ["--ui-layout", str(layout)]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    if check:
+        assert r.returncode == 0, r.stderr
+    if r.returncode != 0:
+        return None, None, r
+    return mpimg.imread(out)[:, :, :3], json.loads(layout.read_text()), r
+
+
+def frame_count(args):
+    return int(args[list(args).index("--frames") + 1])
+
+
+def crop(img, rect):
+    x, y, w, h = rect
+    return img[y:y + h, x:x + w]
+
+
+def centre(rect):
+    x, y, w, h = rect
+    return x + w // 2, y + h // 2
+
+
+def read_log(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
 @needs_display
 def test_four_views_plot_and_state(tmp_path):
-    img = shot(tmp_path, "all.png", "--frames", "60", "--steps-per-frame", "400")
-    h, w, _ = img.shape
-    assert (h, w) == (800, 1280)
-    views = img[:, : w - 320]
-    quads = [views[:400, :480], views[:400, 480:], views[400:, :480], views[400:, 480:]]
+    img, lay, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "60", "--steps-per-frame",
+                         "400")
+    assert img.shape[:2] == (800, 1280)
+    assert set(lay["views"]) == {"iso", "top", "xz", "xy"}
+    quads = [crop(img, lay["views"][v]) for v in ("iso", "top", "xz", "xy")]
     for q in quads:
         assert (q.max(axis=2) > 0.2).sum() > 200  # something is drawn in every view
     for i in range(4):
         for j in range(i + 1, 4):  # and each view draws something else
-            assert (np.abs(quads[i] - quads[j]).max(axis=2) > 0.2).sum() > 200, (i, j)
-    # the plot (bottom right): the red depth line climbs over many rows
-    plot = img[560:, w - 320:]
+            a, b = quads[i], quads[j]
+            hh, ww = min(a.shape[0], b.shape[0]), min(a.shape[1], b.shape[1])
+            assert (np.abs(a[:hh, :ww] - b[:hh, :ww]).max(axis=2) > 0.2).sum() > 200, (i, j)
+    panel = img[:, 1280 - lay["panel_width"]:]
+    # the plots (bottom 58 % of the panel): the red depth line spans many rows
+    plot = panel[340:]
     red = (plot[:, :, 0] > 0.7) & (plot[:, :, 1] < 0.5) & (plot[:, :, 2] < 0.5)
     assert red.any(axis=1).sum() > 30
-    # the state panel (top right) carries text
-    panel = img[:300, w - 320:]
-    assert (panel.max(axis=2) > 0.6).mean() > 0.005
+    assert (panel[:300].max(axis=2) > 0.6).mean() > 0.005  # the state panel carries text
+    # the control panel on the left is drawn too
+    assert lay["ui_width"] > 100 and (img[:, :lay["ui_width"]].max(axis=2) > 0.5).mean() > 0.05
 
 
 @needs_display
 def test_state_panel_and_plot_follow_the_flight(tmp_path):
-    early = shot(tmp_path, "early.png", "--frames", "20", "--steps-per-frame", "400")
-    late = shot(tmp_path, "late.png", "--frames", "60", "--steps-per-frame", "400")
-    w = early.shape[1]
-    assert np.abs(early[:300, w - 320:] - late[:300, w - 320:]).mean() > 0.001  # numbers changed
-    assert np.abs(early[560:, w - 320:] - late[560:, w - 320:]).mean() > 0.001  # plot grew
+    early, lay, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "20", "--steps-per-frame",
+                           "400", name="early")
+    late, _, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "60", "--steps-per-frame",
+                        "400", name="late")
+    p = 1280 - lay["panel_width"]
+    assert np.abs(early[:320, p:] - late[:320, p:]).mean() > 0.001  # numbers changed
+    assert np.abs(early[340:, p:] - late[340:, p:]).mean() > 0.001  # plot grew
 
 
 @needs_display
 def test_single_view(tmp_path):
-    img = shot(tmp_path, "iso.png", "--frames", "5", "--view", "iso")
-    assert img[:, :960].std() > 0.01
+    img, lay, _ = viewer(tmp_path, "--frames", "5", "--view", "iso")
+    assert list(lay["views"]) == ["iso"]
+    assert lay["views"]["iso"][2] == 1280 - lay["panel_width"] - lay["ui_width"]
+    assert crop(img, lay["views"]["iso"]).std() > 0.01
 
 
 def test_bad_inputs_exit_two(tmp_path):
-    r = subprocess.run([VIEWER, "/nonexistent/glider.xml"], capture_output=True, text=True)
-    assert r.returncode == 2 and "/nonexistent/glider.xml: cannot open model file" in r.stderr
+    def fails(*args):
+        r = subprocess.run([VIEWER, *args], capture_output=True, text=True, timeout=60)
+        assert r.returncode == 2, r.stderr
+        return r.stderr
+
+    assert "/nonexistent/glider.xml: cannot open model file" in fails("/nonexistent/glider.xml")
     bare = tmp_path / "no_plugin.xml"
     bare.write_text("<mujoco><worldbody><body><freejoint/><geom size='.1'/></body></worldbody>"
                     "</mujoco>")
-    r = subprocess.run([VIEWER, str(bare)], capture_output=True, text=True)
-    assert r.returncode == 2 and "no glider.hydro plugin" in r.stderr
-    r = subprocess.run([VIEWER, SLOCUM, "--view", "sideways"], capture_output=True, text=True)
-    assert r.returncode == 2 and "--view must be" in r.stderr
+    assert "no glider.hydro plugin" in fails(str(bare))
+    assert "--view must be" in fails(SLOCUM, "--view", "sideways")
+    assert "/nowhere.map: cannot open" in fails(SLOCUM, "--map", str(tmp_path / "nowhere.map"))
+    no_image = tmp_path / "sea.map"
+    no_image.write_text("image sea.png\nlon -98 -80\nlat 18 31\n")
+    assert "not found" in fails(SLOCUM, "--map", str(no_image))
+    script = tmp_path / "bad.script"
+    script.write_text("# comment\n3 key UP\n5 press X\n")
+    assert "bad.script:3: unknown event 'press'" in fails(SLOCUM, "--script", str(script))
+    assert "--origin needs LAT,LON" in fails(SLOCUM, "--origin", "95,25")
+    assert "--current needs" in fails(SLOCUM, "--current", "0.5,nan,0")
+    mapping = tmp_path / "bad.map"
+    mapping.write_text("axis y bladder position dead_zone=2\n")
+    assert "bad.map:1:" in fails(SLOCUM, "--mapping", str(mapping))
+    assert "--device must be" in fails(SLOCUM, "--device", "joystick")
+    assert "needs --grip-script" in fails(SLOCUM, "--device", "falcon-emulator")
 
 
 @needs_display
 def test_logged_flight_is_glider_runs_csv(tmp_path):
     log = tmp_path / "viewer.csv"
-    subprocess.run([VIEWER, SLOCUM, "--schedule", CYCLE, "--log", str(log), "--frames", "30",
-                    "--steps-per-frame", "500"], check=True, capture_output=True, timeout=180)
+    viewer(tmp_path, "--schedule", CYCLE, "--log", str(log), "--frames", "30",
+           "--steps-per-frame", "500")
     run = tmp_path / "run.csv"
-    subprocess.run([glidersim.repo_path("build", "bin", "glider-run"), SLOCUM, "--schedule", CYCLE,
-                    "--duration", "150", "--out", str(run), "--quiet"], check=True)
+    subprocess.run([RUNNER, SLOCUM, "--schedule", CYCLE, "--duration", "150", "--out", str(run),
+                    "--quiet"], check=True)
     assert log.read_text() == run.read_text()
 
 
 @needs_display
 def test_replay_of_a_run_draws_its_track(tmp_path):
     run = tmp_path / "run.csv"
-    subprocess.run([glidersim.repo_path("build", "bin", "glider-run"), SLOCUM, "--schedule", CYCLE,
-                    "--heading", "0", "--out", str(run), "--quiet"], check=True)
-    out = tmp_path / "replay.png"
-    subprocess.run([VIEWER, SLOCUM, "--replay", str(run), "--frames", "60", "--steps-per-frame",
-                    "500", "--screenshot", str(out)], check=True, capture_output=True, timeout=180)
-    img = mpimg.imread(out)[:, :, :3]
-    side = img[400:, :480]  # the xz view (north and depth): the red sawtooth
+    subprocess.run([RUNNER, SLOCUM, "--schedule", CYCLE, "--out", str(run), "--quiet"],
+                   check=True)
+    img, lay, _ = viewer(tmp_path, "--replay", str(run), "--frames", "60", "--steps-per-frame",
+                         "500")
+    side = crop(img, lay["views"]["xz"])  # east and depth: the red sawtooth
     red = (side[:, :, 0] > 0.6) & (side[:, :, 1] < 0.5)
     assert red.any(axis=0).sum() > 50
 
@@ -106,31 +161,239 @@ def test_bad_replay_names_the_line(tmp_path):
 @needs_display
 def test_click_on_a_navigation_mark_selects_it(tmp_path):
     run = tmp_path / "run.csv"
-    subprocess.run([glidersim.repo_path("build", "bin", "glider-run"), SLOCUM, "--schedule", CYCLE,
-                    "--heading", "0", "--out", str(run), "--quiet"], check=True)
+    subprocess.run([RUNNER, SLOCUM, "--schedule", CYCLE, "--out", str(run), "--quiet"],
+                   check=True)
     args = ["--replay", str(run), "--frames", "60", "--steps-per-frame", "1000"]
-
-    def render(name, *extra):
-        out = tmp_path / name
-        subprocess.run([VIEWER, SLOCUM, *args, "--screenshot", str(out), *extra], check=True,
-                       capture_output=True, timeout=180)
-        return mpimg.imread(out)[:, :, :3]
-
-    before = render("before.png")
-    # a red mark in the xy view (bottom middle): pure red pixels, take the lowest blob's centre
-    xy = before[400:, 480:960]
+    before, lay, _ = viewer(tmp_path, *args, name="before")
+    x0, y0, _, _ = lay["views"]["xy"]
+    xy = crop(before, lay["views"]["xy"])
+    # red marks in the xy view: pure red pixels; take the right-most blob's centre
     red = (xy[:, :, 0] > 0.7) & (xy[:, :, 1] < 0.25) & (xy[:, :, 2] < 0.25)
     assert red.sum() > 20, "no navigation marks drawn"
     rows, cols = np.nonzero(red)
-    row = rows.max() - 3
-    near = np.abs(rows - row) < 4
-    x, y = 480 + int(np.median(cols[near])), 400 + int(np.median(rows[near]))
-    green_before = (xy[:, :, 1] > 0.7) & (xy[:, :, 0] < 0.3)
-    assert green_before.sum() == 0
-    mark_panel = slice(320, 560)
-    assert (before[mark_panel, 960:].max(axis=2) > 0.6).sum() == 0  # nothing selected yet
+    col = cols.max() - 3
+    near = np.abs(cols - col) < 4
+    x, y = x0 + int(np.median(cols[near])), y0 + int(np.median(rows[near]))
+    assert ((xy[:, :, 1] > 0.7) & (xy[:, :, 0] < 0.3)).sum() == 0
+    # the selected mark's state shows over the views' bottom-left corner
+    corner = (slice(800 - 260, 800 - 40), slice(lay["ui_width"], lay["ui_width"] + 300))
+    bright_before = (before[corner].max(axis=2) > 0.6).sum()
 
-    after = render("after.png", "--click", f"{x},{y}")
-    xy = after[400:, 480:960]
+    after, _, _ = viewer(tmp_path, *args, "--click", f"{x},{y}", name="after")
+    xy = crop(after, lay["views"]["xy"])
     assert ((xy[:, :, 1] > 0.7) & (xy[:, :, 0] < 0.3)).sum() > 10  # the mark turned green
-    assert (after[mark_panel, 960:].max(axis=2) > 0.6).sum() > 100  # and its state is shown
+    assert (after[corner].max(axis=2) > 0.6).sum() > bright_before + 300  # its state is shown
+
+
+def colour_share(img, rgb, tol=0.08):
+    return (np.abs(img - np.asarray(rgb)).max(axis=2) < tol).mean()
+
+
+@needs_display
+def test_top_view_lies_over_the_map_and_zooms_out_to_the_gulf(tmp_path):
+    near, lay, _ = viewer(tmp_path, "--frames", "3", "--view", "top", name="near")
+    top = crop(near, lay["views"]["top"])
+    # the close-up is open sea: one colour fills most of the view
+    colours, counts = np.unique((top * 255).astype(int).reshape(-1, 3), axis=0,
+                                return_counts=True)
+    sea = colours[counts.argmax()] / 255
+    assert counts.max() / counts.sum() > 0.5
+    assert sea[2] > sea[0] + 0.1  # blue
+    # the locator map in its corner shows land (not sea, not black) around the glider's dot
+    inset = top[8:110, -170:-8]
+    land = (np.abs(inset - sea).max(axis=2) > 0.2) & (inset.min(axis=2) > 0.4)
+    assert land.mean() > 0.05
+    assert ((inset[:, :, 0] > 0.8) & (inset[:, :, 1] < 0.3)).sum() > 10  # the red dot
+    # without a map, no sea colour
+    bare, lay2, _ = viewer(tmp_path, "--frames", "3", "--view", "top", "--map", "none",
+                           name="bare")
+    assert colour_share(crop(bare, lay2["views"]["top"]), sea) < 0.05
+    # zoomed out 60 wheel notches: coast and land appear in the view itself
+    cx, cy = centre(lay["views"]["top"])
+    far, _, _ = viewer(tmp_path, "--frames", "3", "--view", "top",
+                       script=[f"1 scroll {cx} {cy} -60"], name="far")
+    view = crop(far, lay["views"]["top"])[120:]  # below the inset
+    land = (np.abs(view - sea).max(axis=2) > 0.2) & (view.min(axis=2) > 0.4)
+    assert land.mean() > 0.05
+    assert colour_share(view, sea, 0.05) > 0.2
+
+
+@needs_display
+def test_origin_sets_latitude_and_longitude(tmp_path):
+    a, lay, _ = viewer(tmp_path, "--frames", "2", name="a")
+    b, _, _ = viewer(tmp_path, "--frames", "2", "--origin", "27.5,-90.25", name="b")
+    p = 1280 - lay["panel_width"]
+    assert np.abs(a[:300, p:] - b[:300, p:]).max() > 0.3  # the lat / lon line differs
+
+
+@needs_display
+def test_sections_fold_with_a_click(tmp_path):
+    _, lay, _ = viewer(tmp_path, "--frames", "2", name="open")
+    ui = lay["ui"]
+    assert "Controls:Bladder (L)" in ui and "Current:Speed (m/s)" in ui
+    x, y = centre(ui["section:Controls"])
+    img, folded, _ = viewer(tmp_path, "--frames", "4", script=[f"1 click {x} {y}"],
+                            name="folded")
+    assert not [k for k in folded["ui"] if k.startswith("Controls:")]
+    assert folded["ui"]["section:Current"][1] < ui["section:Current"][1] - 60  # moved up
+    # and a second click opens it again
+    _, again, _ = viewer(tmp_path, "--frames", "4",
+                         script=[f"1 click {x} {y}", f"2 click {x} {y}"], name="again")
+    assert "Controls:Bladder (L)" in again["ui"]
+
+
+def plot_panes(img, lay):
+    """how many figures the plot area shows: runs of rows that are mostly black plot pane"""
+    p = 1280 - lay["panel_width"]
+    area = img[340:, p:]
+    pane = (area.max(axis=2) < 0.02).mean(axis=1) > 0.5
+    # a flat data line or a grid line crosses a pane in a row or two: close such gaps
+    near = np.convolve(pane, np.ones(5), mode="same") > 0
+    pane = np.convolve(near, np.ones(5), mode="same") >= 5
+    starts = np.flatnonzero(pane[1:] & ~pane[:-1]) + 1
+    if pane[0]:
+        starts = np.r_[0, starts]
+    ends = np.flatnonzero(pane[:-1] & ~pane[1:]) + 1
+    if pane[-1]:
+        ends = np.r_[ends, len(pane)]
+    return int(sum(e - s >= 8 for s, e in zip(starts, ends)))
+
+
+@needs_display
+def test_plot_variables_are_selectable(tmp_path):
+    img, lay, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "20", "--steps-per-frame",
+                         "200", name="two")
+    assert plot_panes(img, lay) == 2  # depth and pitch
+    clicks = [f"1 click {x} {y}" for x, y in (centre(lay["ui"]["Plot:roll"]),
+                                              centre(lay["ui"]["Plot:speed"]))]
+    img4, _, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "20", "--steps-per-frame",
+                        "200", script=clicks, name="four")
+    assert plot_panes(img4, lay) == 4
+    off = [f"1 click {x} {y}" for x, y in (centre(lay["ui"]["Plot:depth"]),
+                                           centre(lay["ui"]["Plot:pitch"]))]
+    img0, _, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "20", "--steps-per-frame",
+                        "200", script=off, name="none")
+    assert plot_panes(img0, lay) == 0
+
+
+@needs_display
+def test_pause_step_and_reset(tmp_path):
+    _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
+    ui = lay["ui"]
+    px, py = centre(ui["Simulation:radio:0"])
+    pause = f"1 click {px - ui['Simulation:radio:0'][2] // 4} {py}"  # the left half: Pause
+    step = "3 click {} {}".format(*centre(ui["Simulation:Step"]))
+    _, paused, _ = viewer(tmp_path, "--frames", "6", "--steps-per-frame", "10",
+                          script=[pause], name="paused")
+    _, stepped, _ = viewer(tmp_path, "--frames", "6", "--steps-per-frame", "10",
+                           script=[pause, step], name="stepped")
+    dt = 0.01  # the paper Slocum's timestep
+    assert paused["time"] == pytest.approx(10 * dt)  # frame 0 ran, frame 1 paused it
+    assert stepped["time"] == pytest.approx(11 * dt)  # one step more
+    _, reset, _ = viewer(tmp_path, "--frames", "6", "--steps-per-frame", "10",
+                         script=["4 key R"], name="reset")
+    assert reset["time"] == pytest.approx(2 * 10 * dt)  # reset after 4 frames, then 2 more
+
+
+@needs_display
+def test_keyboard_flies_a_dive_and_a_climb(tmp_path):
+    # heavier and nose down, then lighter and nose up, with the keys a pilot uses
+    script = (["1 key PAGE_DOWN"] * 6 + ["1 key UP"] * 10 + ["150 key PAGE_UP"] * 12 +
+              ["150 key DOWN"] * 20)
+    log = tmp_path / "flight.csv"
+    viewer(tmp_path, "--frames", "300", "--steps-per-frame", "100", "--log", str(log),
+           script=script)
+    rows = read_log(log)
+    dive = [r for r in rows if 30 <= r["t"] <= 140]
+    climb = [r for r in rows if 180 <= r["t"]]
+    assert all(r["bladder_cc"] < -100 and r["pitch_deg"] < -10 for r in dive)
+    assert all(r["bladder_cc"] > 100 and r["pitch_deg"] > 5 for r in climb)
+    deepest = max(r["depth"] for r in rows)
+    assert deepest > 20
+    assert rows[-1]["depth"] < deepest - 15  # and climbed back
+    assert dive[-1]["depth"] > dive[0]["depth"] + 15
+
+
+@needs_display
+def test_current_panel_sets_the_current_while_running(tmp_path):
+    _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
+    x, y, w, h = lay["ui"]["Current:Speed (m/s)"]
+    log = tmp_path / "drift.csv"
+    # a click at the slider's middle asks for about 0.5 m/s; alpha_c = beta_c = 0: due north
+    viewer(tmp_path, "--frames", "100", "--steps-per-frame", "100", "--log", str(log),
+           script=[f"10 click {x + w // 2} {y + h // 2}"], name="drift")
+    rows = read_log(log)
+    before = [r for r in rows if r["t"] < 9]
+    after = [r for r in rows if r["t"] > 40]
+    assert all(abs(r["v_north"]) < 1e-6 for r in before)
+    assert all(0.4 < r["v_north"] < 0.6 for r in after)  # carried north with the water
+    # the beam-on gust sets the glider gliding through the water; drag slows that down
+    assert after[-1]["speed"] < 0.6 * after[0]["speed"]
+
+
+def select_option(rect, index):
+    """drag from a select box to option `index` of the list it opens below itself"""
+    x, y, w, h = rect
+    return x + w // 2, y + h // 2, x + w // 2, y + h + index * h + h // 2
+
+
+@needs_display
+def test_model_chooser_lists_every_glider_and_restart_switches(tmp_path):
+    _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
+    on_disk = sorted(d for d in os.listdir(glidersim.repo_path("models"))
+                     if os.path.isfile(glidersim.repo_path("models", d, d + ".xml"))
+                     and d != "template")
+    assert lay["gliders"] == on_disk and "seawing" in on_disk
+    assert lay["scenes"][0] == "open water" and "seafloor_flat" in lay["scenes"]
+    k = lay["gliders"].index("seawing")
+    drag = "1 drag {} {} {} {}".format(*select_option(lay["ui"]["Model:Glider"], k))
+    restart = "3 click {} {}".format(*centre(lay["ui"]["Model:Restart"]))
+    # choosing alone changes nothing; Restart does
+    _, chosen, _ = viewer(tmp_path, "--frames", "3", script=[drag], name="chosen")
+    assert chosen["model"].endswith("slocum_paper.xml")
+    img, switched, _ = viewer(tmp_path, "--frames", "6", script=[drag, restart],
+                              name="switched")
+    assert switched["model"].endswith(os.path.join("seawing", "seawing.xml"))
+    assert "Controls:Rudder (rad)" in lay["ui"] and "Controls:Rudder (rad)" not in switched["ui"]
+    assert switched["error"] == "" and switched["time"] < 1
+    assert crop(img, switched["views"]["iso"]).std() > 0.01
+
+
+@needs_display
+def test_restart_without_such_a_scene_shows_an_error_and_keeps_flying(tmp_path):
+    _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
+    k = lay["gliders"].index("seawing")  # Seawing has no published size, so no scenes
+    s = lay["scenes"].index("surface")
+    script = ["1 drag {} {} {} {}".format(*select_option(lay["ui"]["Model:Glider"], k)),
+              "2 drag {} {} {} {}".format(*select_option(lay["ui"]["Model:Scene"], s)),
+              "3 click {} {}".format(*centre(lay["ui"]["Model:Restart"]))]
+    img, after, _ = viewer(tmp_path, "--frames", "8", "--steps-per-frame", "10", script=script,
+                           name="error")
+    assert after["error"] == "shown" and after["model"].endswith("slocum_paper.xml")
+    assert after["time"] == pytest.approx(0.8)  # still running the old model
+    views_x = lay["ui_width"]
+    mid = img[300:500, views_x + 100:1280 - lay["panel_width"] - 100]
+    assert ((mid[:, :, 0] > 0.7) & (mid[:, :, 1] < 0.2)).sum() > 200  # the red box
+    # Enter closes the box
+    _, closed, _ = viewer(tmp_path, "--frames", "8", script=script + ["5 key ENTER"],
+                          name="closed")
+    assert closed["error"] == ""
+
+
+@needs_display
+def test_restart_with_a_broken_model_names_its_error(tmp_path):
+    models = tmp_path / "models"
+    for name in ("good", "broken"):
+        (models / name).mkdir(parents=True)
+    (models / "good" / "good.xml").write_text(open(SLOCUM).read().replace(
+        'file="', 'file="' + os.path.dirname(SLOCUM) + "/") if 'file="' in open(SLOCUM).read()
+        else open(SLOCUM).read())
+    (models / "broken" / "broken.xml").write_text("<mujoco><worldbody><body>")
+    _, lay, _ = viewer(tmp_path, "--frames", "2", "--models", str(models), name="layout",
+                       model=str(models / "good" / "good.xml"))
+    assert lay["gliders"] == ["broken", "good"]
+    script = ["1 drag {} {} {} {}".format(*select_option(lay["ui"]["Model:Glider"], 0)),
+              "2 click {} {}".format(*centre(lay["ui"]["Model:Restart"]))]
+    _, after, r = viewer(tmp_path, "--frames", "5", "--models", str(models), script=script,
+                         name="broken", model=str(models / "good" / "good.xml"))
+    assert after["error"] == "shown" and after["model"].endswith("good.xml")
