@@ -34,9 +34,10 @@ std::unique_ptr<haptics::InputDevice> OpenDevice(const ViewerOptions& o, std::st
   if (o.device == "falcon-emulator") {
     // with a firmware file the emulated Falcon starts cold, as a real one after power-up:
     // the file is uploaded and the grip script has to home it; without one it is ready
-    haptics::falcon::EmulatorOptions cold;
-    auto f = haptics::falcon::FalconDevice::OpenEmulated(
-        o.grip_script, falcon, error, o.firmware_path.empty() ? nullptr : &cold);
+    haptics::falcon::EmulatorOptions emulated;
+    emulated.firmware_running = emulated.start_homed = o.firmware_path.empty();
+    emulated.unplug_after_ms = o.emulator_unplug_ms;
+    auto f = haptics::falcon::FalconDevice::OpenEmulated(o.grip_script, falcon, error, &emulated);
     if (!f) {
       *error = "falcon-emulator: " + *error;
       return nullptr;
@@ -61,7 +62,9 @@ std::unique_ptr<haptics::InputDevice> OpenDevice(const ViewerOptions& o, std::st
 }  // namespace
 
 std::unique_ptr<PilotInput> MakePilotInput(const ViewerOptions& options, std::string* error) {
-  haptics::AxisMapping mapping = haptics::AxisMapping::Defaults(options.device);
+  // the emulated Falcon is a Falcon to the mapping
+  const std::string kind = options.device == "falcon-emulator" ? "falcon" : options.device;
+  haptics::AxisMapping mapping = haptics::AxisMapping::Defaults(kind);
   if (!options.mapping_path.empty()) {
     auto loaded = haptics::AxisMapping::Load(options.mapping_path, error);
     if (!loaded) return nullptr;

@@ -366,7 +366,10 @@ bool WriteLayout(const std::string& path, int w, int h) {
       << app->session->data()->time << ",\n  \"gliders\": "
       << quoted_list(app->catalog.gliders) << ",\n  \"scenes\": "
       << quoted_list(app->catalog.scenes) << ",\n  \"error\": \""
-      << (app->error_box.empty() ? "" : "shown") << "\",\n  \"window\": [" << w << ", " << h
+      << (app->error_box.empty() ? "" : "shown") << "\",\n  \"device\": \"" << DeviceStatus()
+      << "\",\n  \"force_n\": [" << app->input->last_force()[0] << ", "
+      << app->input->last_force()[1] << ", " << app->input->last_force()[2]
+      << "],\n  \"window\": [" << w << ", " << h
       << "],\n  \"panel_width\": " << kPanelWidth
       << ",\n  \"ui_width\": " << app->ui.width() << ",\n  \"views\": {";
   const char* names[] = {"iso", "top", "xz", "xy"};
@@ -584,7 +587,9 @@ int main(int argc, char** argv) {
                       : (std::to_string(1 << app->ui.values().speed_log2) + "x real time").c_str(),
                   s.scheduled() ? "schedule drives the actuators"
                                 : s.replaying() ? "replay" : DeviceStatus().c_str());
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, views, status, nullptr, &app->con);
+    // above the scale bars
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, {views.left, 36, views.width, views.height - 36},
+                status, nullptr, &app->con);
     app->ui.Refresh(&app->uistate, &app->con, DeviceStatus());
     app->ui.Render(&app->uistate, &app->con);
     if (!app->error_box.empty()) gv::DrawErrorBox(views, app->error_box, &app->con);

@@ -23,6 +23,8 @@ input devices:
   --mapping FILE            axis mapping (haptics/README.md; default: the device's own)
   --firmware FILE           the Falcon's firmware image (yours: it is not shipped)
   --grip-script FILE.csv    falcon-emulator: grip positions over time (t,x,y,z in metres)
+  --emulator-unplug-ms MS   falcon-emulator: unplug it MS after opening (the keyboard takes
+                            over; for trying the recovery)
   --force-feedback          turn force feedback on (off by default)
 views:
   --view all|iso|top|xz|xy  views to show (default all four)
@@ -110,6 +112,10 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
       o.firmware_path = next();
     } else if (a == "--grip-script") {
       o.grip_script = next();
+    } else if (a == "--emulator-unplug-ms") {
+      if (!ParseInt(next(), &o.emulator_unplug_ms) || o.emulator_unplug_ms < 0) {
+        return fail("--emulator-unplug-ms must be a whole number of milliseconds >= 0");
+      }
     } else if (a == "--force-feedback") {
       o.force_feedback = true;
     } else if (a == "--view") {
@@ -172,6 +178,9 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
     return fail("--replay and --schedule exclude each other");
   }
   if (!o.replay_path.empty() && !o.log_path.empty()) return fail("--log records flights, not replays");
+  if (o.device != "falcon-emulator" && (!o.grip_script.empty() || o.emulator_unplug_ms >= 0)) {
+    return fail("--grip-script and --emulator-unplug-ms need --device falcon-emulator");
+  }
   if (o.device == "falcon-emulator" && o.grip_script.empty()) {
     return fail("--device falcon-emulator needs --grip-script FILE.csv");
   }

@@ -28,6 +28,7 @@ struct ViewerOptions {
   std::string mapping_path;               // axis mapping file (default: the device's defaults)
   std::string firmware_path;              // Falcon firmware image (the user's own file)
   std::string grip_script;                // falcon-emulator: grip positions over time (CSV)
+  int emulator_unplug_ms = -1;            // falcon-emulator: pull its cable after this long
   bool force_feedback = false;
 };
 

@@ -86,9 +86,9 @@ void PilotInput::Feedback(const mjModel* m, const mjData* d, const sim::GliderMo
     if (auto a = mapping_.AxisFor(names[k], commands)) target[k] = *a;
   }
   GliderContactForce(m, d, g, contact.data());
-  device_->SetForce(device_active_ ? haptics::FeedbackForce(mapping_.feedback, axes, target,
-                                                            contact)
-                                   : std::array<double, 3>{0, 0, 0});
+  last_force_ = device_active_ ? haptics::FeedbackForce(mapping_.feedback, axes, target, contact)
+                               : std::array<double, 3>{0, 0, 0};
+  device_->SetForce(last_force_);
 }
 
 std::string PilotInput::Status() const {

@@ -5,6 +5,7 @@
 #ifndef GLIDER_VIEWER_PILOT_INPUT_H_
 #define GLIDER_VIEWER_PILOT_INPUT_H_
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,7 +34,9 @@ class PilotInput {
   void Update(const mjModel* m, mjData* d, double dt, bool hold);
   // force feedback from the commands and the glider's contact force, sent to the device
   void Feedback(const mjModel* m, const mjData* d, const sim::GliderModel& g, bool enabled);
-  // "keyboard", "falcon", "falcon lost (unplugged: ...), keyboard" ...
+  // the force last sent to the device (N, device frame; zeros without one)
+  const std::array<double, 3>& last_force() const { return last_force_; }
+  // "keyboard", "falcon", "falcon not connected (unplugged: ...): keyboard" ...
   std::string Status() const;
   // the feedback settings (the mapping's, with enabled from the command line or the panel)
   haptics::FeedbackConfig& feedback() { return mapping_.feedback; }
@@ -45,6 +48,7 @@ class PilotInput {
   std::unique_ptr<haptics::InputDevice> device_;
   haptics::AxisMapping mapping_;
   bool device_active_ = false;
+  std::array<double, 3> last_force_{0, 0, 0};
 };
 
 // the glider's total contact force (world frame, N): what the seafloor or surface pushes with

@@ -28,6 +28,14 @@ void AddSection(mjUI* ui, const char* name, std::vector<mjuiDef> items) {
   mjui_add(ui, defs.data());
 }
 
+// mjui takes list texts of 1 to mjMAXUINAME - 2 chars: longer ones are cut with an ellipsis
+// (the views' status line shows the whole text)
+std::string Fit(const std::string& text) {
+  constexpr size_t kMax = mjMAXUINAME - 2;
+  if (text.empty()) return "-";
+  return text.size() <= kMax ? text : text.substr(0, kMax - 3) + "...";
+}
+
 std::string Range(double lo, double hi) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.6g %.6g", lo, hi);
@@ -63,7 +71,9 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
 
   auto lines = [](const std::vector<std::string>& names) {
     std::string text;
-    for (size_t i = 0; i < names.size() && i < mjMAXUIMULTI; ++i) text += (i ? "\n" : "") + names[i];
+    for (size_t i = 0; i < names.size() && i < mjMAXUIMULTI; ++i) {
+      text += (i ? "\n" : "") + Fit(names[i]);
+    }
     return text.empty() ? std::string("(none found)") : text;
   };
   AddSection(ui, "Model",
@@ -96,7 +106,7 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
   }
   AddSection(ui, "Plot", plots);
 
-  std::snprintf(status_, sizeof(status_), "%s", device_status.c_str());
+  std::snprintf(status_, sizeof(status_), "%s", Fit(device_status).c_str());
   AddSection(ui, "Input", {Def(mjITEM_STATIC, "Device", 1, nullptr, status_),
                            Def(mjITEM_CHECKINT, "Force feedback", 1, &values_.feedback, "")});
 
@@ -138,9 +148,9 @@ void PilotUi::Refresh(const mjuiState* state, mjrContext* con, const std::string
     mjui_update(kControls, -1, ui_.get(), state, con);
   }
   mjuiItem& status = ui_->sect[kInput].item[0];
-  if (device_status != status.multi.name[0]) {
-    std::snprintf(status.multi.name[0], sizeof(status.multi.name[0]), "%s",
-                  device_status.c_str());
+  const std::string text = Fit(device_status);
+  if (text != status.multi.name[0]) {
+    std::snprintf(status.multi.name[0], sizeof(status.multi.name[0]), "%s", text.c_str());
     mjui_update(kInput, 0, ui_.get(), state, con);
   }
 }
