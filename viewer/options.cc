@@ -1,5 +1,6 @@
 #include "viewer/options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -82,7 +83,15 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
       *help = true;
       return o;
     }
-    if (a[0] == '-' && a != "--force-feedback" && !has_value) return fail(a + " needs a value");
+    static const char* const kWithValue[] = {
+        "--schedule", "--replay", "--log", "--current", "--device", "--mapping", "--firmware",
+        "--grip-script", "--emulator-unplug-ms", "--view", "--map", "--origin", "--marks",
+        "--models", "--click", "--frames", "--steps-per-frame", "--screenshot", "--script",
+        "--ui-layout", "--width", "--height"};
+    if (!has_value && std::find(std::begin(kWithValue), std::end(kWithValue), a) !=
+                          std::end(kWithValue)) {
+      return fail(a + " needs a value");
+    }
     if (a == "--schedule") {
       o.schedule_path = next();
     } else if (a == "--replay") {

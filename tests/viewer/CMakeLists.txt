@@ -1,2 +1,4 @@
 # tests of the pilot viewer's parts that need no window (maps: viewer/geo_map)
 glider_test(geo_map_test glider_viewer_geo)
+# the command line, input scripts, model catalog, keyboard and pilot input (no window needed)
+glider_test(viewer_input_test glider_viewer_lib)

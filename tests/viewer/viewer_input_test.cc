@@ -1,0 +1,263 @@
+// The viewer's parts that need no window: its command line, input scripts, the model catalog,
+// the keyboard device, and the pilot input layer (device -> set points, contact force -> grip).
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include "sim/flight.h"
+#include "test_util.h"
+#include "viewer/input_script.h"
+#include "viewer/keyboard_device.h"
+#include "viewer/model_catalog.h"
+#include "viewer/options.h"
+#include "viewer/pilot_input.h"
+
+namespace glider::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+using glider::testing::SourcePath;
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::optional<ViewerOptions> Parse(std::vector<std::string> args, std::string* error) {
+  args.insert(args.begin(), "glider-viewer");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  bool help = false;
+  return ParseOptions(static_cast<int>(argv.size()), argv.data(), &help, error);
+}
+
+TEST(ViewerOptions, ReadsFlagsAndRejectsBadOnes) {
+  std::string error;
+  auto o = Parse({"m.xml", "--current", "0.3,10,-20", "--origin", "27.5,-90.25", "--device",
+                  "falcon-emulator", "--grip-script", "g.csv", "--emulator-unplug-ms", "100",
+                  "--force-feedback", "--frames", "5"},
+                 &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_EQ(o->model_path, "m.xml");
+  EXPECT_DOUBLE_EQ(*o->current_mps, 0.3);
+  EXPECT_DOUBLE_EQ(o->current_beta_deg, -20);
+  EXPECT_DOUBLE_EQ(*o->origin_lon, -90.25);
+  EXPECT_TRUE(o->force_feedback);
+  EXPECT_EQ(o->emulator_unplug_ms, 100);
+  EXPECT_EQ(o->frames, 5);
+
+  const std::pair<std::vector<std::string>, std::string> bad[] = {
+      {{}, "no model given"},
+      {{"a.xml", "b.xml"}, "one model only"},
+      {{"m.xml", "--frames"}, "--frames needs a value"},
+      {{"m.xml", "--frames", "0"}, "--frames must be >= 1"},
+      {{"m.xml", "--current", "-1,0,0"}, "VC >= 0"},
+      {{"m.xml", "--current", "0.1,inf,0"}, "--current needs"},
+      {{"m.xml", "--origin", "91,0"}, "--origin needs"},
+      {{"m.xml", "--marks", "-5"}, "--marks must be"},
+      {{"m.xml", "--width", "100"}, "at least 640 x 480"},
+      {{"m.xml", "--device", "wiimote"}, "--device must be"},
+      {{"m.xml", "--replay", "r.csv", "--schedule", "s.csv"}, "exclude each other"},
+      {{"m.xml", "--replay", "r.csv", "--log", "l.csv"}, "--log records flights"},
+      {{"m.xml", "--device", "falcon-emulator"}, "needs --grip-script"},
+      {{"m.xml", "--grip-script", "g.csv"}, "need --device falcon-emulator"},
+      {{"m.xml", "--bogus"}, "unknown option --bogus"},
+  };
+  for (const auto& [args, message] : bad) {
+    error.clear();
+    EXPECT_FALSE(Parse(args, &error)) << message;
+    EXPECT_NE(error.find(message), std::string::npos) << error;
+  }
+}
+
+TEST(InputScript, ParsesEventsInFrameOrder) {
+  const std::string path = WriteTemp(
+      "viewer_script_ok.txt",
+      "# a comment\n5 key PAGE_UP\n2 click 10 20   # trailing comment\n\n3 drag 1 2 3 4\n"
+      "4 scroll 5 6 -2\n6 screenshot out.png\n6 layout out.json\n7 key F12\n7 key a\n");
+  std::string error;
+  auto events = LoadInputScript(path, &error);
+  ASSERT_TRUE(events) << error;
+  ASSERT_EQ(events->size(), 8u);
+  EXPECT_EQ((*events)[0].frame, 2);
+  EXPECT_EQ((*events)[0].type, ScriptEvent::Type::kClick);
+  EXPECT_DOUBLE_EQ((*events)[0].y, 20);
+  EXPECT_EQ((*events)[1].type, ScriptEvent::Type::kDrag);
+  EXPECT_DOUBLE_EQ((*events)[1].y2, 4);
+  EXPECT_DOUBLE_EQ((*events)[2].dy, -2);
+  EXPECT_EQ((*events)[3].key, GLFW_KEY_PAGE_UP);
+  EXPECT_EQ((*events)[4].path, "out.png");
+  EXPECT_EQ((*events)[5].type, ScriptEvent::Type::kLayout);
+  EXPECT_EQ((*events)[6].key, GLFW_KEY_F12);
+  EXPECT_EQ((*events)[7].key, GLFW_KEY_A);
+}
+
+TEST(InputScript, NamesTheBadLine) {
+  const std::pair<std::string, std::string> bad[] = {
+      {"1 key UP\nx key UP\n", ":2: frame must be a whole number"},
+      {"1 key NOPE\n", ":1: unknown key 'NOPE'"},
+      {"1 click 5\n", ":1: click needs X Y"},
+      {"1 click 5 nan\n", ":1: click needs X Y"},
+      {"1 drag 1 2 3\n", ":1: drag needs X1 Y1 X2 Y2"},
+      {"1 screenshot\n", ":1: screenshot needs a file name"},
+      {"1 key UP DOWN\n", ":1: unexpected 'DOWN'"},
+      {"1\n", ":1: missing event"},
+      {"1 wiggle\n", ":1: unknown event 'wiggle'"},
+  };
+  for (const auto& [text, message] : bad) {
+    const std::string path = WriteTemp("viewer_script_bad.txt", text);
+    std::string error;
+    EXPECT_FALSE(LoadInputScript(path, &error)) << text;
+    EXPECT_EQ(error.rfind(path + message, 0), 0u) << error;
+  }
+  std::string error;
+  EXPECT_FALSE(LoadInputScript("/nonexistent/script.txt", &error));
+  EXPECT_EQ(error, "/nonexistent/script.txt: cannot open input script");
+}
+
+TEST(ModelCatalog, ListsGlidersAndScenesOnDisk) {
+  const ModelCatalog c = ListModels(SourcePath("models"));
+  const std::vector<std::string> gliders = {"seaglider", "seawing", "slocum_calibrated",
+                                            "slocum_paper"};
+  EXPECT_EQ(c.gliders, gliders);  // the template is no glider
+  ASSERT_GE(c.scenes.size(), 4u);
+  EXPECT_EQ(c.scenes[0], "open water");
+  const int slocum = 3, seawing = 1;
+  const int flat = static_cast<int>(
+      std::find(c.scenes.begin(), c.scenes.end(), "seafloor_flat") - c.scenes.begin());
+  EXPECT_EQ(c.PathFor(slocum, 0), SourcePath("models/slocum_paper/slocum_paper.xml"));
+  EXPECT_EQ(c.PathFor(slocum, flat),
+            SourcePath("models/scenes/slocum_paper_seafloor_flat.xml"));
+  EXPECT_EQ(c.PathFor(seawing, flat), "");  // no such scene file
+  EXPECT_EQ(c.PathFor(99, 0), "");
+  int g = -1, s = -1;
+  ASSERT_TRUE(c.Locate(SourcePath("models/scenes/slocum_paper_seafloor_flat.xml"), &g, &s));
+  EXPECT_EQ(g, slocum);
+  EXPECT_EQ(s, flat);
+  EXPECT_FALSE(c.Locate("/nonexistent.xml", &g, &s));
+  EXPECT_TRUE(ListModels("/nonexistent").gliders.empty());
+}
+
+TEST(KeyboardDevice, StepsAxesFromWhereTheCommandsAre) {
+  KeyboardDevice k;
+  EXPECT_TRUE(k.State().connected);
+  EXPECT_EQ(k.AxisNames(), (std::vector<std::string>{"bladder", "mass_x", "mass_roll", "rudder"}));
+  k.SyncFrom({{"bladder", 0.5}, {"mass_x", -0.2}});
+  EXPECT_TRUE(k.OnKey(GLFW_KEY_PAGE_DOWN));
+  EXPECT_TRUE(k.OnKey(GLFW_KEY_UP));
+  EXPECT_TRUE(k.OnKey(GLFW_KEY_UP));
+  EXPECT_FALSE(k.OnKey(GLFW_KEY_Q));
+  k.Poll();
+  EXPECT_NEAR(k.State().axes[0], 0.4, 1e-12);
+  EXPECT_NEAR(k.State().axes[1], -0.12, 1e-12);
+  for (int i = 0; i < 100; ++i) k.OnKey(GLFW_KEY_RIGHT);
+  k.Poll();
+  EXPECT_DOUBLE_EQ(k.State().axes[2], 1.0);  // held at the end of the range
+}
+
+// a device with three axes that records the force it is sent
+class StubDevice : public haptics::InputDevice {
+ public:
+  std::string Name() const override { return "stub"; }
+  std::vector<std::string> AxisNames() const override { return {"x", "y", "z"}; }
+  std::vector<std::string> ButtonNames() const override { return {}; }
+  void Poll() override {}
+  const haptics::DeviceState& State() const override { return state; }
+  bool HasForceOutput() const override { return true; }
+  void SetForce(const std::array<double, 3>& f) override { force = f; }
+  haptics::DeviceState state;
+  std::array<double, 3> force{NAN, NAN, NAN};
+};
+
+class PilotInputTest : public glider::testing::MujocoTest {};
+
+TEST_F(PilotInputTest, DeviceDrivesTheSetPointsAndTheKeyboardTakesOver) {
+  std::string error;
+  auto m = sim::LoadModel(SourcePath("models/slocum_paper/slocum_paper.xml"), &error);
+  ASSERT_TRUE(m) << error;
+  sim::DataPtr d(mj_makeData(m.get()));
+  auto g = sim::GliderModel::Find(m.get(), &error);
+  ASSERT_TRUE(g) << error;
+  auto stub = std::make_unique<StubDevice>();
+  StubDevice* dev = stub.get();
+  dev->state.connected = true;
+  dev->state.axes = {0, 1.0, -1.0};  // grip up (lighter) and pushed in
+  PilotInput input(std::move(stub), haptics::AxisMapping::Defaults("falcon"));
+  ASSERT_TRUE(input.CheckModel(m.get(), &error)) << error;
+  input.Update(m.get(), d.get(), 0.016, false);
+  const double* range = m->actuator_ctrlrange;
+  EXPECT_DOUBLE_EQ(d->ctrl[g->bladder], range[2 * g->bladder + 1]);  // fully light
+  EXPECT_DOUBLE_EQ(d->ctrl[g->mass_x], range[2 * g->mass_x + 1]);    // inverted z: forward
+  EXPECT_NEAR(d->ctrl[g->mass_roll], 0, 1e-12);
+  EXPECT_EQ(input.Status(), "stub");
+
+  // a schedule holds the set points: the device is read, nothing written
+  d->ctrl[g->bladder] = 0;
+  input.Update(m.get(), d.get(), 0.016, true);
+  EXPECT_EQ(d->ctrl[g->bladder], 0);
+
+  // lost: the keyboard flies from the set points as they are
+  dev->state.connected = false;
+  dev->state.status = "unplugged: test";
+  d->ctrl[g->bladder] = 0.1;
+  input.keyboard().OnKey(GLFW_KEY_PAGE_DOWN);
+  input.Update(m.get(), d.get(), 0.016, false);
+  EXPECT_NEAR(d->ctrl[g->bladder], 0.1 - 0.1 * 0.27, 1e-9);  // one step: 5 % of 0.54 L
+  EXPECT_DOUBLE_EQ(d->ctrl[g->mass_x], range[2 * g->mass_x + 1]);  // untouched
+  EXPECT_EQ(input.Status(), "stub not connected (unplugged: test): keyboard");
+  input.Feedback(m.get(), d.get(), *g, true);
+  EXPECT_EQ(input.last_force(), (std::array<double, 3>{0, 0, 0}));  // no force to a lost grip
+}
+
+TEST_F(PilotInputTest, ContactWithTheSeabedPushesTheGripUp) {
+  std::string error;
+  auto m = sim::LoadModel(SourcePath("models/scenes/slocum_paper_seafloor_flat.xml"), &error);
+  ASSERT_TRUE(m) << error;
+  sim::DataPtr d(mj_makeData(m.get()));
+  auto g = sim::GliderModel::Find(m.get(), &error);
+  ASSERT_TRUE(g) << error;
+  // rest the glider, heavy, on the seabed (30 m), level
+  auto flight = sim::Flight::Create(m.get(), d.get(), std::nullopt, {}, &error);
+  ASSERT_TRUE(flight) << error;
+  d->qpos[m->jnt_qposadr[m->body_jntadr[g->hull]] + 2] = -29.8;
+  d->ctrl[g->bladder] = m->actuator_ctrlrange[2 * g->bladder];  // heaviest
+  for (int i = 0; i < 6000; ++i) ASSERT_TRUE(flight->Step(&error)) << error;
+  mj_forward(m.get(), d.get());
+  double f[3];
+  GliderContactForce(m.get(), d.get(), *g, f);
+  // at rest the seabed carries the net weight: m_b g upward
+  const double mb = sim::ReadState(m.get(), d.get(), *g).mb_kg;
+  EXPECT_GT(mb, 0.2);
+  EXPECT_NEAR(f[2], mb * 9.81, 0.05 * mb * 9.81);
+  EXPECT_NEAR(f[0], 0, 0.05);
+  EXPECT_NEAR(f[1], 0, 0.05);
+
+  auto stub = std::make_unique<StubDevice>();
+  StubDevice* dev = stub.get();
+  dev->state.connected = true;
+  dev->state.axes = {0, -1, 0};  // where the held set points put the grip: no spring force
+  PilotInput input(std::move(stub), haptics::AxisMapping::Defaults("falcon"));
+  input.Update(m.get(), d.get(), 0.016, true);  // a schedule holds the set points
+  input.Feedback(m.get(), d.get(), *g, false);
+  EXPECT_EQ(dev->force, (std::array<double, 3>{0, 0, 0}));  // off
+  input.Feedback(m.get(), d.get(), *g, true);
+  // the seabed's push, felt up through the grip (device y) at the mapping's gain
+  EXPECT_NEAR(dev->force[1], input.feedback().contact_gain * f[2], 1e-9);
+  EXPECT_NEAR(dev->force[0], input.feedback().contact_gain * f[0], 1e-9);
+  EXPECT_EQ(dev->force, input.last_force());
+  // off the target the spring pulls back, and the total stays within the cap
+  dev->state.axes = {1, 1, 1};
+  input.Feedback(m.get(), d.get(), *g, true);
+  EXPECT_LT(dev->force[0], 0);
+  EXPECT_LE(std::hypot(dev->force[0], dev->force[1], dev->force[2]),
+            input.feedback().max_force_n + 1e-9);
+}
+
+}  // namespace
+}  // namespace glider::viewer
