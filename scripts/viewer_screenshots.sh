@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Regenerates the viewer screenshots in docs/ (README shows them): the paper's cycle in all four
+# views and in each one alone, the top view zoomed out over the map, and the emulated Falcon on
+# the seabed. Needs a display; under a bare shell: xvfb-run -a bash scripts/viewer_screenshots.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+viewer=build/bin/glider-viewer
+model=models/slocum_paper/slocum_paper.xml
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+common=(--schedule missions/paper_cycle.csv --frames 90 --steps-per-frame 400)
+"$viewer" "$model" "${common[@]}" --screenshot "$tmp/viewer_all_views.png"
+for v in iso top xz xy; do
+  "$viewer" "$model" "${common[@]}" --view "$v" --screenshot "$tmp/viewer_$v.png"
+done
+# the top view zoomed out to the Gulf (60 wheel notches over the view)
+echo "1 scroll 600 400 -60" > "$tmp/zoom.script"
+"$viewer" "$model" --frames 3 --view top --script "$tmp/zoom.script" \
+  --screenshot "$tmp/viewer_map.png"
+# palette PNGs keep docs/ small
+.venv/bin/python - "$tmp" docs <<'PY'
+import sys, pathlib
+from PIL import Image
+src, dst = map(pathlib.Path, sys.argv[1:])
+for p in sorted(src.glob("viewer_*.png")):
+    Image.open(p).convert("RGB").quantize(colors=128).save(dst / p.name, optimize=True)
+    print("docs/" + p.name)
+PY
