@@ -76,6 +76,11 @@ std::optional<std::vector<ScriptEvent>> LoadInputScript(const std::string& path,
       if (!number_arg(&e.x) || !number_arg(&e.y) || !number_arg(&e.x2) || !number_arg(&e.y2)) {
         return fail("drag needs X1 Y1 X2 Y2 (pixels)");
       }
+    } else if (verb == "rpress" || verb == "move") {
+      e.type = verb == "move" ? ScriptEvent::Type::kMove : ScriptEvent::Type::kRightPress;
+      if (!number_arg(&e.x) || !number_arg(&e.y)) return fail(verb + " needs X Y (pixels)");
+    } else if (verb == "rrelease") {
+      e.type = ScriptEvent::Type::kRightRelease;
     } else if (verb == "scroll") {
       e.type = ScriptEvent::Type::kScroll;
       if (!number_arg(&e.x) || !number_arg(&e.y) || !number_arg(&e.dy)) {
@@ -88,7 +93,7 @@ std::optional<std::vector<ScriptEvent>> LoadInputScript(const std::string& path,
       e.type = ScriptEvent::Type::kLayout;
       if (!(words >> e.path)) return fail("layout needs a file name");
     } else {
-      return fail("unknown event '" + verb + "' (key, click, drag, scroll, screenshot or layout)");
+      return fail("unknown event '" + verb + "' (key, click, drag, rpress, move, rrelease, scroll, screenshot or layout)");
     }
     std::string extra;
     if (words >> extra) return fail("unexpected '" + extra + "' at the end of the line");

@@ -8,6 +8,9 @@
 //   FRAME click X Y           left click at window pixel (X, Y), origin top left
 //   FRAME drag X1 Y1 X2 Y2    press at (X1, Y1), move to (X2, Y2), release there (sliders, the
 //                             model chooser's lists)
+//   FRAME rpress X Y          press the right button at (X, Y): the mouse stick over the views
+//   FRAME move X Y            move the pointer to (X, Y) (with a button held: drag)
+//   FRAME rrelease            release the right button
 //   FRAME scroll X Y DY       mouse wheel DY notches at (X, Y)
 //   FRAME screenshot FILE     save the window as a PNG
 //   FRAME layout FILE         write where every view and control is (JSON, as --ui-layout)
@@ -21,7 +24,8 @@
 namespace glider::viewer {
 
 struct ScriptEvent {
-  enum class Type { kKey, kClick, kDrag, kScroll, kScreenshot, kLayout };
+  enum class Type { kKey, kClick, kDrag, kRightPress, kMove, kRightRelease, kScroll, kScreenshot,
+                    kLayout };
   int frame = 0;
   Type type = Type::kKey;
   int key = 0;              // GLFW key code

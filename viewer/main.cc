@@ -183,8 +183,19 @@ void HandleButton(bool press, double x, double y) {
   if (!press) st.dragrect = st.dragbutton = 0;
 }
 
+// the right button: the mouse stick, over the views
+void HandleRightButton(bool press, double x, double y) {
+  if (!app->input) return;
+  if (!press) {
+    app->input->mouse().Release();
+  } else if (x >= app->ui.width()) {
+    app->input->mouse().Press(x, y);
+  }
+}
+
 void HandleMove(double x, double y) {
   mjuiState& st = app->uistate;
+  if (app->input && app->input->mouse().held()) app->input->mouse().Move(x, y);
   if (!st.left) return;
   st.dx = x - st.x;
   st.dy = y - st.y;
@@ -230,11 +241,11 @@ void OnKey(GLFWwindow*, int key, int, int action, int) {
   if (action != GLFW_RELEASE) HandleKey(key);
 }
 void OnButton(GLFWwindow* w, int button, int action, int) {
-  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
   double x, y;
   glfwGetCursorPos(w, &x, &y);
   CursorToFramebuffer(&x, &y);
-  HandleButton(action == GLFW_PRESS, x, y);
+  if (button == GLFW_MOUSE_BUTTON_LEFT) HandleButton(action == GLFW_PRESS, x, y);
+  if (button == GLFW_MOUSE_BUTTON_RIGHT) HandleRightButton(action == GLFW_PRESS, x, y);
 }
 void OnMove(GLFWwindow*, double x, double y) {
   CursorToFramebuffer(&x, &y);
@@ -261,6 +272,9 @@ void RunScriptEvent(const gv::ScriptEvent& e, int height) {
       HandleMove(e.x2, height - e.y2);
       HandleButton(false, e.x2, height - e.y2);
       break;
+    case gv::ScriptEvent::Type::kRightPress: HandleRightButton(true, e.x, y); break;
+    case gv::ScriptEvent::Type::kMove: HandleMove(e.x, y); break;
+    case gv::ScriptEvent::Type::kRightRelease: HandleRightButton(false, 0, 0); break;
     case gv::ScriptEvent::Type::kScroll: HandleScroll(e.x, y, e.dy); break;
     case gv::ScriptEvent::Type::kLayout: app->layout_path = e.path; break;
     case gv::ScriptEvent::Type::kScreenshot:

@@ -47,7 +47,9 @@ keys: Up/Down mass forward/aft, PageUp/PageDown bladder lighter/heavier, Left/Ri
 mass, comma/period rudder, Space pause, S single step, R reset, +/- twice or half as fast (1 to
 1024 times real time), 0 all views, 1-4 one view, Tab hide the control panel, F12 screenshot,
 Esc quit. Mouse: the panels' sliders and buttons; a click on a section title folds it; a click on
-a navigation mark shows the state recorded there; the wheel zooms the view under the pointer.
+a navigation mark shows the state recorded there; the wheel zooms the view under the pointer;
+the right button held over the views is a stick: drag up/down moves the battery forward/aft,
+left/right rolls it, as long as it is held.
 )";
 }
 

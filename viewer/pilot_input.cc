@@ -10,6 +10,7 @@ namespace glider::viewer {
 
 PilotInput::PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping)
     : keyboard_mapping_(haptics::AxisMapping::Defaults("keyboard")),
+      mouse_mapping_(MouseDevice::DefaultMapping()),
       device_(std::move(device)),
       mapping_(std::move(mapping)) {}
 
@@ -41,6 +42,7 @@ void PilotInput::Update(const mjModel* m, mjData* d, double dt, bool hold) {
     mapping_.Apply(device_->AxisNames(), device_->State(), dt, &commands);
   } else {
     keyboard_mapping_.Apply(keyboard_.AxisNames(), keyboard_.State(), dt, &commands);
+    if (mouse_.held()) mouse_mapping_.Apply(mouse_.AxisNames(), mouse_.State(), dt, &commands);
   }
   if (hold) return;
   for (int i = 0; i < m->nu; ++i) {

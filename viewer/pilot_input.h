@@ -1,7 +1,7 @@
-// Pilot input for the viewer: the keyboard plus at most one other device (gamepad, SpaceMouse,
-// Falcon), its axis mapping onto the glider's actuators, and the force fed back to the grip.
-// The other device drives while it is connected; when it is not (absent, homing, unplugged) the
-// keyboard does, starting from the commands as they are.
+// Pilot input for the viewer: the keyboard and the mouse plus at most one other device
+// (gamepad, SpaceMouse, Falcon), its axis mapping onto the glider's actuators, and the force fed
+// back to the grip. The other device drives while it is connected; when it is not (absent,
+// unplugged) the keyboard and the mouse do, starting from the commands as they are.
 #ifndef GLIDER_VIEWER_PILOT_INPUT_H_
 #define GLIDER_VIEWER_PILOT_INPUT_H_
 
@@ -16,6 +16,7 @@
 #include "haptics/input_device.h"
 #include "sim/glider_model.h"
 #include "viewer/keyboard_device.h"
+#include "viewer/mouse_device.h"
 
 namespace glider::viewer {
 
@@ -25,6 +26,7 @@ class PilotInput {
   PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping);
 
   KeyboardDevice& keyboard() { return keyboard_; }
+  MouseDevice& mouse() { return mouse_; }
   haptics::InputDevice* device() { return device_.get(); }
   // checks the mapping's actuators against a model; false with a message naming the line
   bool CheckModel(const mjModel* m, std::string* error) const;
@@ -45,6 +47,8 @@ class PilotInput {
   std::map<std::string, double> Commands(const mjModel* m, const mjData* d) const;
   KeyboardDevice keyboard_;
   haptics::AxisMapping keyboard_mapping_;
+  MouseDevice mouse_;
+  haptics::AxisMapping mouse_mapping_;
   std::unique_ptr<haptics::InputDevice> device_;
   haptics::AxisMapping mapping_;
   bool device_active_ = false;

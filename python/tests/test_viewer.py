@@ -315,6 +315,19 @@ def test_keyboard_flies_a_dive_and_a_climb(tmp_path):
 
 
 @needs_display
+def test_right_drag_is_a_stick_for_the_battery(tmp_path):
+    log = tmp_path / "stick.csv"
+    # held 100 px above where it was pressed, over the views, for 60 frames
+    viewer(tmp_path, "--frames", "120", "--steps-per-frame", "100", "--log", str(log),
+           script=["1 rpress 600 600", "1 move 600 500", "60 rrelease"], name="stick")
+    rrx = [r["rrx_m"] for r in read_log(log)]
+    assert rrx[0] == pytest.approx(0.4016, abs=1e-4)
+    # about a second held at 5/6 deflection: half the range (0.1 m) a second at full, ~0.041 m
+    assert 0.035 < rrx[-1] - rrx[0] < 0.047
+    assert rrx[-1] == pytest.approx(rrx[-20], abs=2e-4)  # and it stays put once released
+
+
+@needs_display
 def test_current_panel_sets_the_current_while_running(tmp_path):
     _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
     x, y, w, h = lay["ui"]["Current:Speed (m/s)"]

@@ -14,6 +14,7 @@
 #include "viewer/input_script.h"
 #include "viewer/keyboard_device.h"
 #include "viewer/model_catalog.h"
+#include "viewer/mouse_device.h"
 #include "viewer/options.h"
 #include "viewer/pilot_input.h"
 
@@ -80,11 +81,12 @@ TEST(InputScript, ParsesEventsInFrameOrder) {
   const std::string path = WriteTemp(
       "viewer_script_ok.txt",
       "# a comment\n5 key PAGE_UP\n2 click 10 20   # trailing comment\n\n3 drag 1 2 3 4\n"
-      "4 scroll 5 6 -2\n6 screenshot out.png\n6 layout out.json\n7 key F12\n7 key a\n");
+      "4 scroll 5 6 -2\n6 screenshot out.png\n6 layout out.json\n7 key F12\n7 key a\n"
+      "8 rpress 1 2\n8 move 3 4\n9 rrelease\n");
   std::string error;
   auto events = LoadInputScript(path, &error);
   ASSERT_TRUE(events) << error;
-  ASSERT_EQ(events->size(), 8u);
+  ASSERT_EQ(events->size(), 11u);
   EXPECT_EQ((*events)[0].frame, 2);
   EXPECT_EQ((*events)[0].type, ScriptEvent::Type::kClick);
   EXPECT_DOUBLE_EQ((*events)[0].y, 20);
@@ -96,6 +98,9 @@ TEST(InputScript, ParsesEventsInFrameOrder) {
   EXPECT_EQ((*events)[5].type, ScriptEvent::Type::kLayout);
   EXPECT_EQ((*events)[6].key, GLFW_KEY_F12);
   EXPECT_EQ((*events)[7].key, GLFW_KEY_A);
+  EXPECT_EQ((*events)[8].type, ScriptEvent::Type::kRightPress);
+  EXPECT_DOUBLE_EQ((*events)[9].x, 3);
+  EXPECT_EQ((*events)[10].type, ScriptEvent::Type::kRightRelease);
 }
 
 TEST(InputScript, NamesTheBadLine) {
@@ -109,6 +114,7 @@ TEST(InputScript, NamesTheBadLine) {
       {"1 key UP DOWN\n", ":1: unexpected 'DOWN'"},
       {"1\n", ":1: missing event"},
       {"1 wiggle\n", ":1: unknown event 'wiggle'"},
+      {"1 move 3\n", ":1: move needs X Y"},
   };
   for (const auto& [text, message] : bad) {
     const std::string path = WriteTemp("viewer_script_bad.txt", text);
@@ -159,6 +165,31 @@ TEST(KeyboardDevice, StepsAxesFromWhereTheCommandsAre) {
   for (int i = 0; i < 100; ++i) k.OnKey(GLFW_KEY_RIGHT);
   k.Poll();
   EXPECT_DOUBLE_EQ(k.State().axes[2], 1.0);  // held at the end of the range
+}
+
+TEST(MouseDevice, RightDragIsAStickThatSpringsBack) {
+  MouseDevice mouse;
+  EXPECT_FALSE(mouse.held());
+  mouse.Move(10, 10);  // no button: nothing
+  EXPECT_EQ(mouse.State().axes, (std::vector<double>{0, 0}));
+  mouse.Press(100, 100);
+  mouse.Move(100 + MouseDevice::kFullScalePx / 2, 100 - 4 * MouseDevice::kFullScalePx);
+  EXPECT_TRUE(mouse.held());
+  EXPECT_DOUBLE_EQ(mouse.State().axes[0], 0.5);
+  EXPECT_DOUBLE_EQ(mouse.State().axes[1], -1.0);  // clamped
+  mouse.Release();
+  EXPECT_EQ(mouse.State().axes, (std::vector<double>{0, 0}));
+  // drag up moves the battery forward over time; a drag to the right rolls to starboard
+  // (mass_roll + is to port)
+  const haptics::AxisMapping mapping = MouseDevice::DefaultMapping();
+  ASSERT_EQ(mapping.bindings().size(), 2u);
+  haptics::DeviceState held;
+  held.connected = true;
+  held.axes = {1.0, 1.0};
+  std::map<std::string, double> commands = {{"mass_x", 0}, {"mass_roll", 0}};
+  mapping.Apply(mouse.AxisNames(), held, 0.5, &commands);
+  EXPECT_NEAR(commands["mass_x"], 0.5, 1e-12);  // half the 2-wide range a second
+  EXPECT_NEAR(commands["mass_roll"], -1.0, 1e-12);
 }
 
 // a device with three axes that records the force it is sent
