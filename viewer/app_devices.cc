@@ -75,7 +75,18 @@ std::unique_ptr<PilotInput> MakePilotInput(const ViewerOptions& options, std::st
     device = OpenDevice(options, error);
     if (!device) return nullptr;
   }
-  return std::make_unique<PilotInput>(std::move(device), std::move(mapping));
+  haptics::InputDevice* raw = device.get();
+  auto input = std::make_unique<PilotInput>(std::move(device), std::move(mapping));
+#ifdef GLIDER_HAVE_FALCON
+  // the grip's LEDs: green while it flies the glider, blue while it pushes back
+  if (auto* falcon = dynamic_cast<haptics::falcon::FalconDevice*>(raw)) {
+    input->set_indicator([falcon](bool driving, bool feedback) {
+      falcon->SetLeds(false, driving, driving && feedback);
+    });
+  }
+#endif
+  (void)raw;
+  return input;
 }
 
 }  // namespace glider::viewer

@@ -559,6 +559,13 @@ int main(int argc, char** argv) {
     const double now = glfwGetTime();
     app->input->Update(s.model(), s.data(), o.frames > 0 ? 1.0 / 60 : now - last_time,
                        s.scheduled() || s.replaying());
+    // grip and pad buttons: the centre (Falcon) or start (gamepad) button pauses, plus and
+    // minus change the speed
+    for (const std::string& b : app->input->TakeButtonPresses()) {
+      if (b == "centre" || b == "start") HandleKey(GLFW_KEY_SPACE);
+      if (b == "plus") HandleKey(GLFW_KEY_EQUAL);
+      if (b == "minus") HandleKey(GLFW_KEY_MINUS);
+    }
     last_time = now;
     const int real_time =
         std::max(1, static_cast<int>(std::lround(1 / (60 * s.model()->opt.timestep))));

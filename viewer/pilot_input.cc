@@ -36,6 +36,14 @@ void PilotInput::Update(const mjModel* m, mjData* d, double dt, bool hold) {
   std::map<std::string, double> commands = Commands(m, d);
   const std::map<std::string, double> before = commands;
   device_active_ = device_ && device_->State().connected;
+  if (device_active_) {
+    const auto& now = device_->State().buttons;
+    const auto names = device_->ButtonNames();
+    for (size_t i = 0; i < now.size() && i < names.size(); ++i) {
+      if (now[i] && !(i < buttons_before_.size() && buttons_before_[i])) pressed_.push_back(names[i]);
+    }
+    buttons_before_ = now;
+  }
   keyboard_.SyncFrom(commands);
   keyboard_.Poll();
   if (device_active_) {
@@ -88,9 +96,16 @@ void PilotInput::Feedback(const mjModel* m, const mjData* d, const sim::GliderMo
     if (auto a = mapping_.AxisFor(names[k], commands)) target[k] = *a;
   }
   GliderContactForce(m, d, g, contact.data());
+  if (indicator_) indicator_(device_active_, enabled);
   last_force_ = device_active_ ? haptics::FeedbackForce(mapping_.feedback, axes, target, contact)
                                : std::array<double, 3>{0, 0, 0};
   device_->SetForce(last_force_);
+}
+
+std::vector<std::string> PilotInput::TakeButtonPresses() {
+  std::vector<std::string> out;
+  out.swap(pressed_);
+  return out;
 }
 
 std::string PilotInput::Status() const {

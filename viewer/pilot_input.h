@@ -6,6 +6,7 @@
 #define GLIDER_VIEWER_PILOT_INPUT_H_
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,6 +37,13 @@ class PilotInput {
   void Update(const mjModel* m, mjData* d, double dt, bool hold);
   // force feedback from the commands and the glider's contact force, sent to the device
   void Feedback(const mjModel* m, const mjData* d, const sim::GliderModel& g, bool enabled);
+  // buttons of the connected device pressed since the last call (by name, rising edges)
+  std::vector<std::string> TakeButtonPresses();
+  // called each frame with whether the device drives and whether feedback is on (the Falcon
+  // shows them on its LEDs)
+  void set_indicator(std::function<void(bool driving, bool feedback)> f) {
+    indicator_ = std::move(f);
+  }
   // the force last sent to the device (N, device frame; zeros without one)
   const std::array<double, 3>& last_force() const { return last_force_; }
   // "keyboard", "falcon", "falcon not connected (unplugged: ...): keyboard" ...
@@ -53,6 +61,9 @@ class PilotInput {
   haptics::AxisMapping mapping_;
   bool device_active_ = false;
   std::array<double, 3> last_force_{0, 0, 0};
+  std::vector<bool> buttons_before_;
+  std::vector<std::string> pressed_;
+  std::function<void(bool, bool)> indicator_;
 };
 
 // the glider's total contact force (world frame, N): what the seafloor or surface pushes with

@@ -61,6 +61,17 @@ def test_emulated_falcon_from_cold_flies_a_dive(tmp_path):
 
 
 @needs_display
+def test_falcon_centre_button_pauses(tmp_path):
+    grip = tmp_path / "grip.csv"
+    # the centre button (bit 0x4) pressed for 0.2 s after a second
+    grip.write_text("t,x,y,z,buttons\n0,0,0,0.125,0\n1.0,0,0,0.125,4\n1.2,0,0,0.125,0\n")
+    rows, layout = run(tmp_path, SLOCUM, 120, "--device", "falcon-emulator", "--grip-script",
+                       str(grip))
+    assert 0 < layout["time"] < 119  # it stopped on the way (every frame is 1 s otherwise)
+    assert rows[-1]["t"] <= layout["time"]
+
+
+@needs_display
 def test_unplugged_falcon_hands_over_to_the_keyboard(tmp_path):
     grip = tmp_path / "grip.csv"
     grip.write_text(DIVE)

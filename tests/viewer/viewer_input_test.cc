@@ -197,7 +197,7 @@ class StubDevice : public haptics::InputDevice {
  public:
   std::string Name() const override { return "stub"; }
   std::vector<std::string> AxisNames() const override { return {"x", "y", "z"}; }
-  std::vector<std::string> ButtonNames() const override { return {}; }
+  std::vector<std::string> ButtonNames() const override { return {"centre", "plus"}; }
   void Poll() override {}
   const haptics::DeviceState& State() const override { return state; }
   bool HasForceOutput() const override { return true; }
@@ -227,6 +227,21 @@ TEST_F(PilotInputTest, DeviceDrivesTheSetPointsAndTheKeyboardTakesOver) {
   EXPECT_DOUBLE_EQ(d->ctrl[g->mass_x], range[2 * g->mass_x + 1]);    // inverted z: forward
   EXPECT_NEAR(d->ctrl[g->mass_roll], 0, 1e-12);
   EXPECT_EQ(input.Status(), "stub");
+
+  // buttons count once per press, and the indicator hears whether the device drives
+  bool driving = false, feedback = true;
+  input.set_indicator([&](bool d, bool f) { driving = d; feedback = f; });
+  dev->state.buttons = {true, false};
+  input.Update(m.get(), d.get(), 0.016, false);
+  input.Update(m.get(), d.get(), 0.016, false);
+  EXPECT_EQ(input.TakeButtonPresses(), (std::vector<std::string>{"centre"}));
+  EXPECT_TRUE(input.TakeButtonPresses().empty());
+  dev->state.buttons = {false, true};
+  input.Update(m.get(), d.get(), 0.016, false);
+  EXPECT_EQ(input.TakeButtonPresses(), (std::vector<std::string>{"plus"}));
+  input.Feedback(m.get(), d.get(), *g, false);
+  EXPECT_TRUE(driving);
+  EXPECT_FALSE(feedback);
 
   // a schedule holds the set points: the device is read, nothing written
   d->ctrl[g->bladder] = 0;
