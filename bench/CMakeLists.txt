@@ -13,3 +13,9 @@ target_link_libraries(glider-step-bench PRIVATE glider_bench_models glider_refer
 add_executable(glider-mission-bench mission_bench.cc)
 target_link_libraries(glider-mission-bench PRIVATE glider_bench_models glider_reference
                       Threads::Threads)
+
+# the Falcon driver's I/O loop against the emulated Falcon
+if(TARGET haptics_falcon)
+  add_executable(glider-io-bench io_bench.cc)
+  target_link_libraries(glider-io-bench PRIVATE haptics_falcon)
+endif()

@@ -36,7 +36,33 @@ def step_medians(path):
     return out
 
 
-def main(step_json, mission_json, rollout_json, out_md):
+def pilot_sections(io_json, viewer_json):
+    """the Falcon loop and the viewer's frame rate, when their JSON files are given"""
+    lines = []
+    if io_json:
+        io = json.load(open(io_json))
+        lines += ["## Pilot input: the Falcon driver's I/O loop", "",
+                  f"Our driver against the emulated Falcon (which answers each command after its "
+                  f"1 ms FTDI latency timer, like the device), with a force sent every frame: "
+                  f"**{io['loop_hz']:.0f} Hz** over {io['seconds']:.1f} s "
+                  f"(quarter-second windows between {io['loop_hz_min']:.0f} and "
+                  f"{io['loop_hz_max']:.0f} Hz), {io['missed']} cycles without a reply. "
+                  "Target: about 1 kHz. A real Falcon's rate is not measured here (no hardware).",
+                  ""]
+    if viewer_json:
+        v = json.load(open(viewer_json))
+        lines += ["## The pilot viewer's frame rate", "",
+                  f"glider-viewer flying the paper's cycle, {v['frames']} frames, Mesa software "
+                  "rendering under Xvfb (no GPU); real time needs 60 frames/s on a GPU, and the "
+                  "simulation keeps real time at any frame rate by stepping more per frame.", "",
+                  "| views | frames/s | start-up |", "|---|---:|---:|"]
+        for row in v["views"]:
+            lines.append(f"| {row['view']} | {row['fps']:.1f} | {row['startup_s']:.2f} s |")
+        lines.append("")
+    return lines
+
+
+def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_json=None):
     step = step_medians(step_json)
     mission = json.load(open(mission_json))
     roll = json.load(open(rollout_json))
@@ -105,10 +131,11 @@ def main(step_json, mission_json, rollout_json, out_md):
               f"same). The plugin keeps 13 numbers of state per glider in `plugin_state` and an "
               f"instance object of about 1 KB. The model ({mem['model_bytes'] / 1024:.0f} KiB) is "
               "shared.", ""]
+    lines += pilot_sections(io_json, viewer_json)
     with open(out_md, "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines))
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:5])
+    main(*sys.argv[1:7])

@@ -15,5 +15,9 @@ echo "benchmarks: accuracy, real-time factors, Monte Carlo in C++, memory" >&2
 build/bin/glider-mission-bench "$runs" "$days" > out/bench/mission.json
 echo "benchmarks: Monte Carlo through mujoco.rollout" >&2
 .venv/bin/python bench/rollout_bench.py "$runs" > out/bench/rollout.json
+echo "benchmarks: the Falcon driver's I/O loop (emulated Falcon), the viewer's frame rate" >&2
+build/bin/glider-io-bench 5 > out/bench/io.json
+xvfb-run -a -s "-screen 0 1280x1024x24" .venv/bin/python bench/viewer_bench.py 120 \
+  > out/bench/viewer.json
 .venv/bin/python bench/report.py out/bench/step.json out/bench/mission.json \
-  out/bench/rollout.json docs/benchmarks.md
+  out/bench/rollout.json docs/benchmarks.md out/bench/io.json out/bench/viewer.json
