@@ -53,8 +53,9 @@ def pilot_sections(io_json, viewer_json):
         v = json.load(open(viewer_json))
         lines += ["## The pilot viewer's frame rate", "",
                   f"glider-viewer flying the paper's cycle, {v['frames']} frames, Mesa software "
-                  "rendering under Xvfb (no GPU); real time needs 60 frames/s on a GPU, and the "
-                  "simulation keeps real time at any frame rate by stepping more per frame.", "",
+                  "rendering under Xvfb (no GPU). The flight keeps real time (times the chosen speed) "
+                  "by the wall clock at any frame rate; a GPU gives the 60 frames/s of a smooth "
+                  "picture.", "",
                   "| views | frames/s | start-up |", "|---|---:|---:|"]
         for row in v["views"]:
             lines.append(f"| {row['view']} | {row['fps']:.1f} | {row['startup_s']:.2f} s |")

@@ -8,446 +8,25 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "plugin/physics/flow.h"
-#include "plugin/physics/frames.h"
+#include "viewer/app.h"
 #include "viewer/app_devices.h"
-#include "viewer/geo_map.h"
-#include "viewer/input_script.h"
-#include "viewer/map_inset.h"
-#include "viewer/model_catalog.h"
-#include "viewer/options.h"
 #include "viewer/overlays.h"
-#include "viewer/pilot_input.h"
-#include "viewer/pilot_ui.h"
-#include "viewer/png_writer.h"
-#include "viewer/session.h"
-#include "viewer/views.h"
 
+namespace glider::viewer {
 namespace {
-
-using glider::viewer::View;
-namespace gv = glider::viewer;
-constexpr int kViews = static_cast<int>(View::kCount);
-constexpr int kPanelWidth = 320;  // the state, mark and plot panel on the right
-constexpr int kMapGroup = 5;      // geom group of the map: drawn in the top view only
-constexpr double kRad = M_PI / 180;
-
-struct App {
-  gv::ViewerOptions options;
-  std::unique_ptr<gv::Session> session;
-  gv::ModelCatalog catalog;
-  gv::PilotUi ui;
-  std::unique_ptr<gv::PilotInput> input;
-  std::optional<gv::MapInfo> map;
-  gv::GeoOrigin origin{0, 0};
-  bool have_origin = false;
-  gv::MapPlacement placement;
-  GLFWwindow* window = nullptr;
-  mjuiState uistate{};
-  mjvScene scn;
-  mjvOption vopt;
-  mjrContext con;
-  double zoom[kViews] = {1, 1, 1, 1};
-  mjvGLCamera view_camera[kViews];
-  mjrRect view_rect[kViews];
-  bool view_drawn[kViews] = {};
-  std::unique_ptr<gv::MapInset> inset;  // locator map in the top view
-  std::string error_box;          // shown over the views until dismissed
-  bool screenshot = false;
-  std::string screenshot_path;
-  std::string layout_path;         // the layout is written after this frame is drawn
-  bool pick = false;              // a click in the views waits for the marks
-  double pick_x = 0, pick_y = 0;  // framebuffer pixels, bottom-up
-  int steps_requested = 0;        // single steps from the panel or the S key
-  bool reset = false, restart = false;
-};
-App* app = nullptr;
 
 int Fail(const std::string& message, int code = 2) {
   std::fprintf(stderr, "glider-viewer: %s\n", message.c_str());
   return code;
 }
 
-// -- the current panel <-> opt.wind (ENU), in the paper's (V_c, alpha_c, beta_c)
-void CurrentToPanel() {
-  const mjtNum* w = app->session->model()->opt.wind;
-  const auto p = glider::physics::CurrentParameters(
-      glider::physics::EnuToNed(glider::physics::Vec3(w[0], w[1], w[2])));
-  app->ui.values().current[0] = p[0];
-  app->ui.values().current[1] = p[1] / kRad;
-  app->ui.values().current[2] = p[2] / kRad;
-}
-
-void PanelToCurrent() {
-  const mjtNum* c = app->ui.values().current;
-  const auto v = glider::physics::NedToEnu(
-      glider::physics::CurrentNed(c[0], c[1] * kRad, c[2] * kRad));
-  for (int i = 0; i < 3; ++i) app->session->model()->opt.wind[i] = v[i];
-}
-
-std::string DeviceStatus() { return app->input ? app->input->Status() : "keyboard"; }
-
-void BuildUi() {
-  gv::Session& s = *app->session;
-  app->ui.Build(s.model(), s.data(), s.glider(), app->catalog, DeviceStatus(), &app->con);
-  app->catalog.Locate(s.model_path(), &app->ui.values().glider, &app->ui.values().scene);
-  CurrentToPanel();
-  int w, h;
-  glfwGetFramebufferSize(app->window, &w, &h);
-  app->ui.Layout(&app->uistate, w, h);
-  app->ui.Update(&app->uistate, &app->con);
-}
-
-// -- events: GLFW's callbacks and the input script both come through here
-
-void UpdateMouseRect() {
-  mjuiState& st = app->uistate;
-  st.mouserect = mjr_findRect(static_cast<int>(std::lround(st.x)), static_cast<int>(std::lround(st.y)),
-                              st.nrect - 1, st.rect + 1) + 1;
-}
-
-void HandleAction(gv::PanelAction action) {
-  switch (action) {
-    case gv::PanelAction::kStep: ++app->steps_requested; break;
-    case gv::PanelAction::kReset: app->reset = true; break;
-    case gv::PanelAction::kRestart: app->restart = true; break;
-    case gv::PanelAction::kCurrentChanged: PanelToCurrent(); break;
-    default: break;
-  }
-}
-
-void HandleKey(int key) {
-  gv::PanelValues& v = app->ui.values();
-  if (!app->error_box.empty()) {
-    if (key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_SPACE) {
-      app->error_box.clear();
-    }
-    return;
-  }
-  if (app->input && app->input->keyboard().OnKey(key)) return;
-  switch (key) {
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(app->window, 1); break;
-    case GLFW_KEY_SPACE: v.run = !v.run; break;
-    case GLFW_KEY_S: ++app->steps_requested; v.run = 0; break;
-    case GLFW_KEY_R: app->reset = true; break;
-    case GLFW_KEY_TAB: app->ui.set_hidden(!app->ui.hidden()); break;
-    case GLFW_KEY_0: v.view = 0; break;
-    case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4:
-      v.view = key - GLFW_KEY_0;
-      break;
-    case GLFW_KEY_F12: app->screenshot = true; break;
-    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: v.speed_log2 = std::min(10, v.speed_log2 + 1); break;
-    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: v.speed_log2 = std::max(0, v.speed_log2 - 1); break;
-    default: return;
-  }
-  app->ui.Update(&app->uistate, &app->con);  // radio, slider and select follow
-}
-
-// (x, y): framebuffer pixels, bottom-up
-void HandleButton(bool press, double x, double y) {
-  mjuiState& st = app->uistate;
-  st.dx = x - st.x;
-  st.dy = y - st.y;
-  st.x = x;
-  st.y = y;
-  st.left = press;
-  st.button = mjBUTTON_LEFT;
-  UpdateMouseRect();
-  if (press) {
-    st.type = mjEVENT_PRESS;
-    st.doubleclick = 0;
-    st.buttontime = glfwGetTime();
-    st.dragrect = st.mouserect;
-    st.dragbutton = mjBUTTON_LEFT;
-    if (!app->error_box.empty()) {
-      app->error_box.clear();
-      st.dragrect = 0;
-      return;
-    }
-  } else {
-    st.type = mjEVENT_RELEASE;
-  }
-  if (app->ui.OwnsMouse(&st)) {
-    HandleAction(app->ui.Event(&st, &app->con));
-  } else if (press) {
-    app->pick = true;
-    app->pick_x = x;
-    app->pick_y = y;
-  }
-  if (!press) st.dragrect = st.dragbutton = 0;
-}
-
-// the right button: the mouse stick, over the views
-void HandleRightButton(bool press, double x, double y) {
-  if (!app->input) return;
-  if (!press) {
-    app->input->mouse().Release();
-  } else if (x >= app->ui.width()) {
-    app->input->mouse().Press(x, y);
-  }
-}
-
-void HandleMove(double x, double y) {
-  mjuiState& st = app->uistate;
-  if (app->input && app->input->mouse().held()) app->input->mouse().Move(x, y);
-  if (!st.left) return;
-  st.dx = x - st.x;
-  st.dy = y - st.y;
-  st.x = x;
-  st.y = y;
-  st.type = mjEVENT_MOVE;
-  UpdateMouseRect();
-  if (app->ui.OwnsMouse(&st)) HandleAction(app->ui.Event(&st, &app->con));
-}
-
-void HandleScroll(double x, double y, double dy) {
-  mjuiState& st = app->uistate;
-  st.x = x;
-  st.y = y;
-  st.sx = 0;
-  st.sy = dy;
-  st.type = mjEVENT_SCROLL;
-  UpdateMouseRect();
-  if (st.mouserect == 1 && !app->ui.hidden()) {
-    app->ui.Event(&st, &app->con);
-    return;
-  }
-  for (int v = 0; v < kViews; ++v) {
-    const mjrRect& r = app->view_rect[v];
-    if (app->view_drawn[v] && x >= r.left && x < r.left + r.width && y >= r.bottom &&
-        y < r.bottom + r.height) {
-      // a notch zooms 20 %; the top view goes out far enough to see the whole map
-      app->zoom[v] = std::clamp(app->zoom[v] * std::pow(0.8, dy), 0.05, 2e5);
-    }
-  }
-}
-
-// GLFW gives screen coordinates, top-down; the framebuffer may be denser
-void CursorToFramebuffer(double* x, double* y) {
-  int fw, fh, ww, wh;
-  glfwGetFramebufferSize(app->window, &fw, &fh);
-  glfwGetWindowSize(app->window, &ww, &wh);
-  *x *= static_cast<double>(fw) / std::max(1, ww);
-  *y = fh - *y * static_cast<double>(fh) / std::max(1, wh);
-}
-
-void OnKey(GLFWwindow*, int key, int, int action, int) {
-  if (action != GLFW_RELEASE) HandleKey(key);
-}
-void OnButton(GLFWwindow* w, int button, int action, int) {
-  double x, y;
-  glfwGetCursorPos(w, &x, &y);
-  CursorToFramebuffer(&x, &y);
-  if (button == GLFW_MOUSE_BUTTON_LEFT) HandleButton(action == GLFW_PRESS, x, y);
-  if (button == GLFW_MOUSE_BUTTON_RIGHT) HandleRightButton(action == GLFW_PRESS, x, y);
-}
-void OnMove(GLFWwindow*, double x, double y) {
-  CursorToFramebuffer(&x, &y);
-  HandleMove(x, y);
-}
-void OnScroll(GLFWwindow* w, double, double dy) {
-  double x, y;
-  glfwGetCursorPos(w, &x, &y);
-  CursorToFramebuffer(&x, &y);
-  HandleScroll(x, y, dy);
-}
-
-// script events use top-left window pixels (as screenshots show them)
-void RunScriptEvent(const gv::ScriptEvent& e, int height) {
-  const double y = height - e.y;
-  switch (e.type) {
-    case gv::ScriptEvent::Type::kKey: HandleKey(e.key); break;
-    case gv::ScriptEvent::Type::kClick:
-      HandleButton(true, e.x, y);
-      HandleButton(false, e.x, y);
-      break;
-    case gv::ScriptEvent::Type::kDrag:
-      HandleButton(true, e.x, y);
-      HandleMove(e.x2, height - e.y2);
-      HandleButton(false, e.x2, height - e.y2);
-      break;
-    case gv::ScriptEvent::Type::kRightPress: HandleRightButton(true, e.x, y); break;
-    case gv::ScriptEvent::Type::kMove: HandleMove(e.x, y); break;
-    case gv::ScriptEvent::Type::kRightRelease: HandleRightButton(false, 0, 0); break;
-    case gv::ScriptEvent::Type::kScroll: HandleScroll(e.x, y, e.dy); break;
-    case gv::ScriptEvent::Type::kLayout: app->layout_path = e.path; break;
-    case gv::ScriptEvent::Type::kScreenshot:
-      app->screenshot = true;
-      app->screenshot_path = e.path;
-      break;
-  }
-}
-
-// -- drawing
-
-void AddTrack(double width, mjvScene* scn) {
-  const float rgba[4] = {1.0f, 0.3f, 0.2f, 1};
-  const auto& track = app->session->track();
-  for (size_t i = 1; i < track.size() && scn->ngeom < scn->maxgeom; ++i) {
-    const auto& a = track[i - 1].second;
-    const auto& b = track[i].second;
-    const mjtNum from[3] = {a.east, a.north, -a.depth}, to[3] = {b.east, b.north, -b.depth};
-    mjvGeom* geom = scn->geoms + scn->ngeom++;
-    mjv_initGeom(geom, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-    mjv_connector(geom, mjGEOM_CAPSULE, width, from, to);
-    geom->category = mjCAT_DECOR;
-  }
-}
-
-void DrawViews(const mjrRect& area) {
-  gv::Session& s = *app->session;
-  mjModel* m = s.model();
-  const int choice = app->ui.values().view;
-  const float zfar0 = m->vis.map.zfar;
-  for (int v = 0; v < kViews; ++v) {
-    const View view = static_cast<View>(v);
-    app->view_drawn[v] = choice == 0 || choice == v + 1;
-    if (!app->view_drawn[v]) continue;
-    const mjrRect rect = gv::ViewRect(view, choice == 0, area);
-    mjvCamera cam;
-    mjv_defaultCamera(&cam);
-    gv::SetupCamera(view, s.glider().hull, &cam);
-    cam.distance *= app->zoom[v];
-    // far views need the far plane beyond the camera, and the map only belongs under the top one
-    m->vis.map.zfar = std::max(zfar0, static_cast<float>(4 * cam.distance / m->stat.extent));
-    app->vopt.geomgroup[kMapGroup] = view == View::kTop;
-    mjv_updateScene(m, s.data(), &app->vopt, nullptr, &cam, mjCAT_ALL, &app->scn);
-    // plan and side views gain nothing from shadows and reflections, which cost the most in
-    // software rendering
-    app->scn.flags[mjRND_SHADOW] = app->scn.flags[mjRND_REFLECTION] = view == View::kIsometric;
-    AddTrack(view == View::kIsometric ? 0.01 : 0.004 * cam.distance, &app->scn);
-    s.marks().Draw(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
-    mjr_render(rect, &app->scn, &app->con);
-    app->view_camera[v] = app->scn.camera[0];
-    app->view_rect[v] = rect;
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, gv::ViewName(view), nullptr, &app->con);
-    gv::DrawScaleBar(rect, gv::MetresPerPixel(app->scn.camera[0], cam.distance, rect.height),
-                     &app->con);
-    if (view == View::kTop && app->inset && !app->inset->empty() && app->have_origin &&
-        rect.width > 2 * app->inset->width()) {
-      app->inset->Draw(rect.left + rect.width - app->inset->width() - 8,
-                       rect.bottom + rect.height - app->inset->height() - 8,
-                       gv::LocalToLatLon(app->origin, s.state().east, s.state().north), &app->con);
-    }
-  }
-  m->vis.map.zfar = zfar0;
-}
-
-// the right panel: the state (top 42 %), the plots (the rest); the selected mark's state goes
-// over the bottom-left corner of the views
-void DrawPanel(const mjrRect& panel, const mjrRect& views) {
-  gv::Session& s = *app->session;
-  const int plot_h = 58 * panel.height / 100;
-  mjr_rectangle(panel, 0.05f, 0.05f, 0.08f, 1);
-  std::optional<gv::LatLonText> where;
-  if (app->have_origin) {
-    const gv::LatLon ll = gv::LocalToLatLon(app->origin, s.state().east, s.state().north);
-    where = gv::LatLonText{ll.lat_deg, ll.lon_deg};
-  }
-  std::string titles, values;
-  gv::StateText(s.state(), where, &titles, &values);
-  const mjrRect state_rect = {panel.left, plot_h, panel.width, panel.height - plot_h};
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, state_rect, titles.c_str(), values.c_str(), &app->con);
-  if (const glider::sim::GliderState* mark = s.marks().selected()) {
-    gv::MarkText(*mark, &titles, &values);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, {views.left, 40, views.width, views.height},
-                titles.c_str(), values.c_str(), &app->con);
-  }
-  gv::DrawPlots(s.history(), app->ui.values().plot, {panel.left, 0, panel.width, plot_h},
-                &app->con);
-}
-
-bool WriteLayout(const std::string& path, int w, int h) {
-  const std::string tmp = path + ".partial";
-  std::ofstream out(tmp);
-  auto rect = [&](const mjrRect& r, bool top_left) {  // -> [x, y from the top, width, height]
-    const int top = top_left ? r.bottom : h - r.bottom - r.height;
-    return "[" + std::to_string(r.left) + ", " + std::to_string(top) + ", " +
-           std::to_string(r.width) + ", " + std::to_string(r.height) + "]";
-  };
-  auto quoted_list = [](const std::vector<std::string>& items) {
-    std::string s = "[";
-    for (size_t i = 0; i < items.size(); ++i) s += (i ? ", \"" : "\"") + items[i] + "\"";
-    return s + "]";
-  };
-  out << "{\n  \"model\": \"" << app->session->model_path() << "\",\n  \"time\": "
-      << app->session->data()->time << ",\n  \"gliders\": "
-      << quoted_list(app->catalog.gliders) << ",\n  \"scenes\": "
-      << quoted_list(app->catalog.scenes) << ",\n  \"error\": \""
-      << (app->error_box.empty() ? "" : "shown") << "\",\n  \"device\": \"" << DeviceStatus()
-      << "\",\n  \"force_n\": [" << app->input->last_force()[0] << ", "
-      << app->input->last_force()[1] << ", " << app->input->last_force()[2]
-      << "],\n  \"window\": [" << w << ", " << h
-      << "],\n  \"panel_width\": " << kPanelWidth
-      << ",\n  \"ui_width\": " << app->ui.width() << ",\n  \"views\": {";
-  const char* names[] = {"iso", "top", "xz", "xy"};
-  bool first = true;
-  for (int v = 0; v < kViews; ++v) {
-    if (!app->view_drawn[v]) continue;
-    out << (first ? "" : ",") << "\n    \"" << names[v] << "\": " << rect(app->view_rect[v], false);
-    first = false;
-  }
-  out << "\n  },\n  \"ui\": {";
-  first = true;
-  for (const auto& [name, r] : app->ui.ItemRects(h)) {
-    out << (first ? "" : ",") << "\n    \"" << name << "\": " << rect(r, true);
-    first = false;
-  }
-  out << "\n  }\n}\n";
-  out.close();
-  if (!out) return false;
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
-}
-
-bool SaveScreenshot(const std::string& path, int w, int h) {
-  std::vector<unsigned char> rgb(static_cast<size_t>(3) * w * h);
-  mjr_readPixels(rgb.data(), nullptr, {0, 0, w, h}, &app->con);
-  return gv::WritePng(path, rgb.data(), w, h);
-}
-
-// a new session from the model chooser; the old one stays if the new model fails
-void Restart() {
-  const gv::PanelValues& v = app->ui.values();
-  const std::string path = app->catalog.PathFor(v.glider, v.scene);
-  if (path.empty()) {
-    app->error_box = "there is no " + app->catalog.scenes[v.scene] + " scene for " +
-                     app->catalog.gliders[v.glider] + "\n(models/scenes/README.md adds one)";
-    return;
-  }
-  std::string error;
-  auto next = gv::Session::Create(path, app->options, app->placement, &error);
-  if (!next) {
-    app->error_box = "cannot restart:\n" + error;
-    return;
-  }
-  if (app->input && !app->input->CheckModel(next->model(), &error)) {
-    app->error_box = path + ": " + error;
-    return;
-  }
-  if (app->session->logging()) {
-    if (!app->session->CloseLog(&error)) app->error_box = error;
-  }
-  app->session = std::move(next);
-  app->options.log_path.clear();  // the log kept the flight it started with
-  mjv_freeScene(&app->scn);
-  mjr_freeContext(&app->con);
-  mjv_makeScene(app->session->model(), &app->scn, 4000);
-  mjr_makeContext(app->session->model(), &app->con, mjFONTSCALE_100);
-  app->inset = std::make_unique<gv::MapInset>(app->session->model(), app->placement.map, 160);
-  BuildUi();
-}
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   App the_app;
   app = &the_app;
   std::string error;
@@ -516,21 +95,16 @@ int main(int argc, char** argv) {
   }
   glfwMakeContextCurrent(app->window);
   glfwSwapInterval(o.frames > 0 ? 0 : 1);
-  glfwSetKeyCallback(app->window, OnKey);
-  glfwSetMouseButtonCallback(app->window, OnButton);
-  glfwSetCursorPosCallback(app->window, OnMove);
-  glfwSetScrollCallback(app->window, OnScroll);
+  gv::InstallCallbacks(app->window);
 
   mjv_defaultScene(&app->scn);
   mjv_defaultOption(&app->vopt);
   mjr_defaultContext(&app->con);
-  mjv_makeScene(app->session->model(), &app->scn, 4000);
-  mjr_makeContext(app->session->model(), &app->con, mjFONTSCALE_100);
-  app->inset = std::make_unique<gv::MapInset>(app->session->model(), app->placement.map, 160);
-  BuildUi();
+  MakeRendering();
 
   size_t next_event = 0;
   double last_time = glfwGetTime();
+  double owed_s = 0;  // simulated time the clock owes the flight
   for (int frame = 0; !glfwWindowShouldClose(app->window); ++frame) {
     int w, h;
     glfwGetFramebufferSize(app->window, &w, &h);
@@ -566,13 +140,22 @@ int main(int argc, char** argv) {
       if (b == "plus") HandleKey(GLFW_KEY_EQUAL);
       if (b == "minus") HandleKey(GLFW_KEY_MINUS);
     }
+    const double wall_dt = now - last_time;
     last_time = now;
-    const int real_time =
-        std::max(1, static_cast<int>(std::lround(1 / (60 * s.model()->opt.timestep))));
     int steps = app->steps_requested;
     app->steps_requested = 0;
-    if (app->ui.values().run) {
-      steps += o.steps_per_frame > 0 ? o.steps_per_frame : real_time << app->ui.values().speed_log2;
+    if (app->ui.values().run && o.steps_per_frame > 0) {
+      steps += o.steps_per_frame;
+    } else if (app->ui.values().run) {
+      // real time (times the speed) by the wall clock, whatever the frame rate; after a stall
+      // (a dragged window, a slow frame) it catches up at most a quarter of a second
+      const double dt = s.model()->opt.timestep;
+      owed_s += std::min(wall_dt, 0.25) * (1 << app->ui.values().speed_log2);
+      const int n = static_cast<int>(owed_s / dt);
+      owed_s -= n * dt;
+      steps += n;
+    } else {
+      owed_s = 0;
     }
     if (steps > 0 && !s.Advance(steps, &error)) {
       app->ui.values().run = 0;  // the flight stays on screen; the box says when it failed
@@ -643,3 +226,7 @@ int main(int argc, char** argv) {
   glfwTerminate();
   return code;
 }
+
+}  // namespace glider::viewer
+
+int main(int argc, char** argv) { return glider::viewer::Run(argc, argv); }

@@ -1,0 +1,92 @@
+// The pilot viewer's state and the parts of its frame: one App, reached by GLFW's callbacks
+// through `app`. app_events.cc turns mouse, keys and script events into actions; app_draw.cc
+// draws the views, the panel and the layout dump; app_setup.cc builds the panel and the
+// rendering for a session and restarts with another model; main.cc parses the command line and
+// runs the frame loop.
+#ifndef GLIDER_VIEWER_APP_H_
+#define GLIDER_VIEWER_APP_H_
+
+#include <GLFW/glfw3.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "viewer/geo_map.h"
+#include "viewer/input_script.h"
+#include "viewer/map_inset.h"
+#include "viewer/model_catalog.h"
+#include "viewer/options.h"
+#include "viewer/pilot_input.h"
+#include "viewer/pilot_ui.h"
+#include "viewer/session.h"
+#include "viewer/views.h"
+
+namespace glider::viewer {
+
+namespace gv = ::glider::viewer;
+constexpr int kViews = static_cast<int>(View::kCount);
+constexpr int kPanelWidth = 320;  // the state, mark and plot panel on the right
+constexpr int kMapGroup = 5;      // geom group of the map: drawn in the top view only
+
+struct App {
+  gv::ViewerOptions options;
+  std::unique_ptr<gv::Session> session;
+  gv::ModelCatalog catalog;
+  gv::PilotUi ui;
+  std::unique_ptr<gv::PilotInput> input;
+  std::optional<gv::MapInfo> map;
+  gv::GeoOrigin origin{0, 0};
+  bool have_origin = false;
+  gv::MapPlacement placement;
+  GLFWwindow* window = nullptr;
+  mjuiState uistate{};
+  mjvScene scn;
+  mjvOption vopt;
+  mjrContext con;
+  double zoom[kViews] = {1, 1, 1, 1};
+  mjvGLCamera view_camera[kViews];
+  mjrRect view_rect[kViews];
+  bool view_drawn[kViews] = {};
+  std::unique_ptr<gv::MapInset> inset;  // locator map in the top view
+  std::string error_box;          // shown over the views until dismissed
+  bool screenshot = false;
+  std::string screenshot_path;
+  std::string layout_path;         // the layout is written after this frame is drawn
+  bool pick = false;              // a click in the views waits for the marks
+  double pick_x = 0, pick_y = 0;  // framebuffer pixels, bottom-up
+  int steps_requested = 0;        // single steps from the panel or the S key
+  bool reset = false, restart = false;
+};
+
+// the viewer of this process
+inline App* app = nullptr;
+
+// -- app_setup.cc
+void CurrentToPanel();  // the current panel from opt.wind
+void PanelToCurrent();  // opt.wind from the current panel
+std::string DeviceStatus();
+void BuildUi();
+void MakeRendering();   // scene, GL context, inset and panel for the session's model
+void Restart();         // a new session from the model chooser (the old one stays on failure)
+
+// -- app_events.cc: (x, y) are framebuffer pixels, bottom-up
+void HandleKey(int key);
+void HandleButton(bool press, double x, double y);
+void HandleRightButton(bool press, double x, double y);
+void HandleMove(double x, double y);
+void HandleScroll(double x, double y, double dy);
+void InstallCallbacks(GLFWwindow* window);
+void RunScriptEvent(const ScriptEvent& e, int height);
+
+// -- app_draw.cc
+void DrawViews(const mjrRect& area);
+void DrawPanel(const mjrRect& panel, const mjrRect& views);
+bool WriteLayout(const std::string& path, int w, int h);
+bool SaveScreenshot(const std::string& path, int w, int h);
+
+}  // namespace glider::viewer
+
+#endif  // GLIDER_VIEWER_APP_H_
