@@ -3,14 +3,11 @@
 set(_haptics_dir "${CMAKE_CURRENT_LIST_DIR}")
 
 # haptics_core: plain C++ and Eigen, no device libraries
-set(_haptics_core_sources "${_haptics_dir}/input_device.h" "${_haptics_dir}/falcon_kinematics.h"
-    "${_haptics_dir}/falcon_kinematics.cc")
-foreach(_part axis_mapping force_feedback)
-  if(EXISTS "${_haptics_dir}/${_part}.cc")
-    list(APPEND _haptics_core_sources "${_haptics_dir}/${_part}.h" "${_haptics_dir}/${_part}.cc")
-  endif()
-endforeach()
-add_library(haptics_core STATIC ${_haptics_core_sources})
+add_library(haptics_core STATIC
+    "${_haptics_dir}/input_device.h"
+    "${_haptics_dir}/falcon_kinematics.h" "${_haptics_dir}/falcon_kinematics.cc"
+    "${_haptics_dir}/axis_mapping.h" "${_haptics_dir}/axis_mapping.cc"
+    "${_haptics_dir}/force_feedback.h" "${_haptics_dir}/force_feedback.cc")
 target_include_directories(haptics_core PUBLIC "${CMAKE_SOURCE_DIR}")
 target_link_libraries(haptics_core PUBLIC Eigen3::Eigen)
 
@@ -18,7 +15,9 @@ target_link_libraries(haptics_core PUBLIC Eigen3::Eigen)
 find_package(glfw3 3.3 QUIET)
 find_path(SPNAV_INCLUDE_DIR spnav.h)
 find_library(SPNAV_LIBRARY spnav)
-if(glfw3_FOUND AND SPNAV_INCLUDE_DIR AND SPNAV_LIBRARY)
+if(NOT GLIDER_BUILD_HAPTICS)
+  # the viewer still gets the core (keyboard and mouse); the device drivers are off
+elseif(glfw3_FOUND AND SPNAV_INCLUDE_DIR AND SPNAV_LIBRARY)
   add_library(haptics_devices STATIC
       "${_haptics_dir}/gamepad_device.h" "${_haptics_dir}/gamepad_device.cc"
       "${_haptics_dir}/spacemouse_device.h" "${_haptics_dir}/spacemouse_device.cc")

@@ -32,7 +32,7 @@ glider_test(flight_test glider_reference)
 glider_test(water_test)
 glider_test(scenes_test)
 glider_test(seaglider_test glider_reference)
-if(GLIDER_BUILD_HAPTICS)
+if(TARGET haptics_core)
   add_subdirectory(haptics)
 endif()
 
