@@ -26,21 +26,20 @@
 
 namespace glider::viewer {
 
-namespace gv = ::glider::viewer;
 constexpr int kViews = static_cast<int>(View::kCount);
 constexpr int kPanelWidth = 320;  // the state, mark and plot panel on the right
 constexpr int kMapGroup = 5;      // geom group of the map: drawn in the top view only
 
 struct App {
-  gv::ViewerOptions options;
-  std::unique_ptr<gv::Session> session;
-  gv::ModelCatalog catalog;
-  gv::PilotUi ui;
-  std::unique_ptr<gv::PilotInput> input;
-  std::optional<gv::MapInfo> map;
-  gv::GeoOrigin origin{0, 0};
+  ViewerOptions options;
+  std::unique_ptr<Session> session;
+  ModelCatalog catalog;
+  PilotUi ui;
+  std::unique_ptr<PilotInput> input;
+  std::optional<MapInfo> map;
+  GeoOrigin origin{0, 0};
   bool have_origin = false;
-  gv::MapPlacement placement;
+  MapPlacement placement;
   GLFWwindow* window = nullptr;
   mjuiState uistate{};
   mjvScene scn;
@@ -50,7 +49,7 @@ struct App {
   mjvGLCamera view_camera[kViews];
   mjrRect view_rect[kViews];
   bool view_drawn[kViews] = {};
-  std::unique_ptr<gv::MapInset> inset;  // locator map in the top view
+  std::unique_ptr<MapInset> inset;  // locator map in the top view
   std::string error_box;          // shown over the views until dismissed
   bool screenshot = false;
   std::string screenshot_path;

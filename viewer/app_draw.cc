@@ -12,12 +12,13 @@
 
 namespace glider::viewer {
 
+// the flown track, newest first so that a full scene drops the oldest part
 static void AddTrack(double width, mjvScene* scn) {
   const float rgba[4] = {1.0f, 0.3f, 0.2f, 1};
-  const auto& track = app->session->track();
-  for (size_t i = 1; i < track.size() && scn->ngeom < scn->maxgeom; ++i) {
-    const auto& a = track[i - 1].second;
-    const auto& b = track[i].second;
+  const auto& track = app->session->history().samples();
+  for (size_t i = track.size(); i-- > 1 && scn->ngeom < scn->maxgeom;) {
+    const auto& a = track[i - 1];
+    const auto& b = track[i];
     const mjtNum from[3] = {a.east, a.north, -a.depth}, to[3] = {b.east, b.north, -b.depth};
     mjvGeom* geom = scn->geoms + scn->ngeom++;
     mjv_initGeom(geom, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
@@ -27,7 +28,7 @@ static void AddTrack(double width, mjvScene* scn) {
 }
 
 void DrawViews(const mjrRect& area) {
-  gv::Session& s = *app->session;
+  Session& s = *app->session;
   mjModel* m = s.model();
   const int choice = app->ui.values().view;
   const float zfar0 = m->vis.map.zfar;
@@ -35,10 +36,10 @@ void DrawViews(const mjrRect& area) {
     const View view = static_cast<View>(v);
     app->view_drawn[v] = choice == 0 || choice == v + 1;
     if (!app->view_drawn[v]) continue;
-    const mjrRect rect = gv::ViewRect(view, choice == 0, area);
+    const mjrRect rect = ViewRect(view, choice == 0, area);
     mjvCamera cam;
     mjv_defaultCamera(&cam);
-    gv::SetupCamera(view, s.glider().hull, &cam);
+    SetupCamera(view, s.glider().hull, &cam);
     cam.distance *= app->zoom[v];
     // far views need the far plane beyond the camera, and the map only belongs under the top one
     m->vis.map.zfar = std::max(zfar0, static_cast<float>(4 * cam.distance / m->stat.extent));
@@ -52,14 +53,14 @@ void DrawViews(const mjrRect& area) {
     mjr_render(rect, &app->scn, &app->con);
     app->view_camera[v] = app->scn.camera[0];
     app->view_rect[v] = rect;
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, gv::ViewName(view), nullptr, &app->con);
-    gv::DrawScaleBar(rect, gv::MetresPerPixel(app->scn.camera[0], cam.distance, rect.height),
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, ViewName(view), nullptr, &app->con);
+    DrawScaleBar(rect, MetresPerPixel(app->scn.camera[0], cam.distance, rect.height),
                      &app->con);
     if (view == View::kTop && app->inset && !app->inset->empty() && app->have_origin &&
         rect.width > 2 * app->inset->width()) {
       app->inset->Draw(rect.left + rect.width - app->inset->width() - 8,
                        rect.bottom + rect.height - app->inset->height() - 8,
-                       gv::LocalToLatLon(app->origin, s.state().east, s.state().north), &app->con);
+                       LocalToLatLon(app->origin, s.state().east, s.state().north), &app->con);
     }
   }
   m->vis.map.zfar = zfar0;
@@ -68,24 +69,24 @@ void DrawViews(const mjrRect& area) {
 // the right panel: the state (top 42 %), the plots (the rest); the selected mark's state goes
 // over the bottom-left corner of the views
 void DrawPanel(const mjrRect& panel, const mjrRect& views) {
-  gv::Session& s = *app->session;
+  Session& s = *app->session;
   const int plot_h = 58 * panel.height / 100;
   mjr_rectangle(panel, 0.05f, 0.05f, 0.08f, 1);
-  std::optional<gv::LatLonText> where;
+  std::optional<LatLonText> where;
   if (app->have_origin) {
-    const gv::LatLon ll = gv::LocalToLatLon(app->origin, s.state().east, s.state().north);
-    where = gv::LatLonText{ll.lat_deg, ll.lon_deg};
+    const LatLon ll = LocalToLatLon(app->origin, s.state().east, s.state().north);
+    where = LatLonText{ll.lat_deg, ll.lon_deg};
   }
   std::string titles, values;
-  gv::StateText(s.state(), where, &titles, &values);
+  StateText(s.state(), where, &titles, &values);
   const mjrRect state_rect = {panel.left, plot_h, panel.width, panel.height - plot_h};
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, state_rect, titles.c_str(), values.c_str(), &app->con);
   if (const glider::sim::GliderState* mark = s.marks().selected()) {
-    gv::MarkText(*mark, &titles, &values);
+    MarkText(*mark, &titles, &values);
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, {views.left, 40, views.width, views.height},
                 titles.c_str(), values.c_str(), &app->con);
   }
-  gv::DrawPlots(s.history(), app->ui.values().plot, {panel.left, 0, panel.width, plot_h},
+  DrawPlots(s.history(), app->ui.values().plot, {panel.left, 0, panel.width, plot_h},
                 &app->con);
 }
 
@@ -136,7 +137,7 @@ bool WriteLayout(const std::string& path, int w, int h) {
 bool SaveScreenshot(const std::string& path, int w, int h) {
   std::vector<unsigned char> rgb(static_cast<size_t>(3) * w * h);
   mjr_readPixels(rgb.data(), nullptr, {0, 0, w, h}, &app->con);
-  return gv::WritePng(path, rgb.data(), w, h);
+  return WritePng(path, rgb.data(), w, h);
 }
 
 // the scene, the GL context (the model's textures, the map among them), the locator inset and

@@ -13,18 +13,18 @@ static void UpdateMouseRect() {
                               st.nrect - 1, st.rect + 1) + 1;
 }
 
-static void HandleAction(gv::PanelAction action) {
+static void HandleAction(PanelAction action) {
   switch (action) {
-    case gv::PanelAction::kStep: ++app->steps_requested; break;
-    case gv::PanelAction::kReset: app->reset = true; break;
-    case gv::PanelAction::kRestart: app->restart = true; break;
-    case gv::PanelAction::kCurrentChanged: PanelToCurrent(); break;
+    case PanelAction::kStep: ++app->steps_requested; break;
+    case PanelAction::kReset: app->reset = true; break;
+    case PanelAction::kRestart: app->restart = true; break;
+    case PanelAction::kCurrentChanged: PanelToCurrent(); break;
     default: break;
   }
 }
 
 void HandleKey(int key) {
-  gv::PanelValues& v = app->ui.values();
+  PanelValues& v = app->ui.values();
   if (!app->error_box.empty()) {
     if (key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_SPACE) {
       app->error_box.clear();
@@ -170,22 +170,22 @@ void InstallCallbacks(GLFWwindow* window) {
 void RunScriptEvent(const ScriptEvent& e, int height) {
   const double y = height - e.y;
   switch (e.type) {
-    case gv::ScriptEvent::Type::kKey: HandleKey(e.key); break;
-    case gv::ScriptEvent::Type::kClick:
+    case ScriptEvent::Type::kKey: HandleKey(e.key); break;
+    case ScriptEvent::Type::kClick:
       HandleButton(true, e.x, y);
       HandleButton(false, e.x, y);
       break;
-    case gv::ScriptEvent::Type::kDrag:
+    case ScriptEvent::Type::kDrag:
       HandleButton(true, e.x, y);
       HandleMove(e.x2, height - e.y2);
       HandleButton(false, e.x2, height - e.y2);
       break;
-    case gv::ScriptEvent::Type::kRightPress: HandleRightButton(true, e.x, y); break;
-    case gv::ScriptEvent::Type::kMove: HandleMove(e.x, y); break;
-    case gv::ScriptEvent::Type::kRightRelease: HandleRightButton(false, 0, 0); break;
-    case gv::ScriptEvent::Type::kScroll: HandleScroll(e.x, y, e.dy); break;
-    case gv::ScriptEvent::Type::kLayout: app->layout_path = e.path; break;
-    case gv::ScriptEvent::Type::kScreenshot:
+    case ScriptEvent::Type::kRightPress: HandleRightButton(true, e.x, y); break;
+    case ScriptEvent::Type::kMove: HandleMove(e.x, y); break;
+    case ScriptEvent::Type::kRightRelease: HandleRightButton(false, 0, 0); break;
+    case ScriptEvent::Type::kScroll: HandleScroll(e.x, y, e.dy); break;
+    case ScriptEvent::Type::kLayout: app->layout_path = e.path; break;
+    case ScriptEvent::Type::kScreenshot:
       app->screenshot = true;
       app->screenshot_path = e.path;
       break;

@@ -31,7 +31,7 @@ void PanelToCurrent() {
 std::string DeviceStatus() { return app->input ? app->input->Status() : "keyboard"; }
 
 void BuildUi() {
-  gv::Session& s = *app->session;
+  Session& s = *app->session;
   app->ui.Build(s.model(), s.data(), s.glider(), app->catalog, DeviceStatus(), &app->con);
   app->catalog.Locate(s.model_path(), &app->ui.values().glider, &app->ui.values().scene);
   CurrentToPanel();
@@ -46,13 +46,13 @@ void BuildUi() {
 void MakeRendering() {
   mjv_makeScene(app->session->model(), &app->scn, 4000);
   mjr_makeContext(app->session->model(), &app->con, mjFONTSCALE_100);
-  app->inset = std::make_unique<gv::MapInset>(app->session->model(), app->placement.map, 160);
+  app->inset = std::make_unique<MapInset>(app->session->model(), app->placement.map, 160);
   BuildUi();
 }
 
 // a new session from the model chooser; the old one stays if the new model fails
 void Restart() {
-  const gv::PanelValues& v = app->ui.values();
+  const PanelValues& v = app->ui.values();
   const std::string path = app->catalog.PathFor(v.glider, v.scene);
   if (path.empty()) {
     app->error_box = "there is no " + app->catalog.scenes[v.scene] + " scene for " +
@@ -60,7 +60,7 @@ void Restart() {
     return;
   }
   std::string error;
-  auto next = gv::Session::Create(path, app->options, app->placement, &error);
+  auto next = Session::Create(path, app->options, app->placement, &error);
   if (!next) {
     app->error_box = "cannot restart:\n" + error;
     return;

@@ -317,12 +317,20 @@ sim::ModelPtr LoadModelWithMap(const std::string& model_path, const MapInfo* map
     *error = model_path + ": " + buf;
     return nullptr;
   }
-  if (map && !AddMapToSpec(spec, *map, origin, z_m, geom_group, error)) {
-    *error = model_path + ": " + *error;
-    mj_deleteSpec(spec);
-    return nullptr;
-  }
   sim::ModelPtr m(mj_compile(spec, nullptr));
+  if (m && map) {
+    // a map spans a sea: compiled with it, MuJoCo's extent (and every near plane, light and
+    // marker scaled from it) would grow to match. The glider's scene keeps its own statistics,
+    // taken from the cheap compile without the texture.
+    const mjStatistic bare = m->stat;
+    if (!AddMapToSpec(spec, *map, origin, z_m, geom_group, error)) {
+      *error = model_path + ": " + *error;
+      mj_deleteSpec(spec);
+      return nullptr;
+    }
+    m.reset(mj_compile(spec, nullptr));
+    if (m) m->stat = bare;
+  }
   if (!m) *error = model_path + ": " + mjs_getError(spec);
   mj_deleteSpec(spec);
   return m;

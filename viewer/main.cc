@@ -31,20 +31,20 @@ int Run(int argc, char** argv) {
   app = &the_app;
   std::string error;
   bool help = false;
-  auto parsed = gv::ParseOptions(argc, argv, &help, &error);
+  auto parsed = ParseOptions(argc, argv, &help, &error);
   if (help) {
-    std::fputs(gv::Usage(), stdout);
+    std::fputs(Usage(), stdout);
     return 0;
   }
   if (!parsed) return Fail(error);
   app->options = *parsed;
-  gv::ViewerOptions& o = app->options;
+  ViewerOptions& o = app->options;
 
   // the map, its origin, and the models the chooser lists
   const std::string source_dir = GLIDER_SOURCE_DIR;
-  if (o.map_path.empty()) o.map_path = gv::DefaultMapPath();
+  if (o.map_path.empty()) o.map_path = DefaultMapPath();
   if (o.map_path != "none") {
-    app->map = gv::LoadMapInfo(o.map_path, &error);
+    app->map = LoadMapInfo(o.map_path, &error);
     if (!app->map) return Fail(error);
     if (app->map->origin) {
       app->origin = *app->map->origin;
@@ -63,15 +63,15 @@ int Run(int argc, char** argv) {
   app->placement.map = app->map ? &*app->map : nullptr;
   app->placement.origin = app->origin;
   app->placement.group = kMapGroup;
-  app->catalog = gv::ListModels(o.models_dir.empty() ? source_dir + "/models" : o.models_dir);
+  app->catalog = ListModels(o.models_dir.empty() ? source_dir + "/models" : o.models_dir);
 
-  std::vector<gv::ScriptEvent> script;
+  std::vector<ScriptEvent> script;
   if (!o.script_path.empty()) {
-    auto events = gv::LoadInputScript(o.script_path, &error);
+    auto events = LoadInputScript(o.script_path, &error);
     if (!events) return Fail(error);
     script = std::move(*events);
   }
-  app->session = gv::Session::Create(o.model_path, o, app->placement, &error);
+  app->session = Session::Create(o.model_path, o, app->placement, &error);
   if (!app->session) return Fail(error);
   if (o.view != "all") {
     const char* names[] = {"iso", "top", "xz", "xy"};
@@ -83,7 +83,7 @@ int Run(int argc, char** argv) {
 
   if (!glfwInit()) return Fail("cannot open a window (no display?)", 1);
   // devices after glfwInit: the gamepad reads GLFW's joystick state
-  app->input = gv::MakePilotInput(o, &error);
+  app->input = MakePilotInput(o, &error);
   if (!app->input || !app->input->CheckModel(app->session->model(), &error)) {
     glfwTerminate();
     return Fail(error);
@@ -95,7 +95,7 @@ int Run(int argc, char** argv) {
   }
   glfwMakeContextCurrent(app->window);
   glfwSwapInterval(o.frames > 0 ? 0 : 1);
-  gv::InstallCallbacks(app->window);
+  InstallCallbacks(app->window);
 
   mjv_defaultScene(&app->scn);
   mjv_defaultOption(&app->vopt);
@@ -121,7 +121,7 @@ int Run(int argc, char** argv) {
       app->restart = false;
       Restart();
     }
-    gv::Session& s = *app->session;
+    Session& s = *app->session;
     if (app->reset) {
       app->reset = false;
       s.Reset();
@@ -196,7 +196,7 @@ int Run(int argc, char** argv) {
                 status, nullptr, &app->con);
     app->ui.Refresh(&app->uistate, &app->con, DeviceStatus());
     app->ui.Render(&app->uistate, &app->con);
-    if (!app->error_box.empty()) gv::DrawErrorBox(views, app->error_box, &app->con);
+    if (!app->error_box.empty()) DrawErrorBox(views, app->error_box, &app->con);
 
     if (frame == 0 && !o.ui_layout_path.empty()) app->layout_path = o.ui_layout_path;
     if (!app->layout_path.empty()) {

@@ -1,6 +1,5 @@
 #include "viewer/options.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -73,26 +72,21 @@ bool ParseInt(const std::string& s, int* v) {
 std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std::string* error) {
   ViewerOptions o;
   *help = false;
+  std::string missing;  // a flag that asked for a value the command line did not have
   auto fail = [&](const std::string& what) {
-    *error = what;
+    *error = missing.empty() ? what : missing + " needs a value";
     return std::nullopt;
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    auto next = [&]() -> std::string { return has_value ? argv[++i] : ""; };
+    auto next = [&]() -> std::string {
+      if (i + 1 < argc) return argv[++i];
+      missing = a;
+      return "";
+    };
     if (a == "--help" || a == "-h") {
       *help = true;
       return o;
-    }
-    static const char* const kWithValue[] = {
-        "--schedule", "--replay", "--log", "--current", "--device", "--mapping", "--firmware",
-        "--grip-script", "--emulator-unplug-ms", "--view", "--map", "--origin", "--marks",
-        "--models", "--click", "--frames", "--steps-per-frame", "--screenshot", "--script",
-        "--ui-layout", "--width", "--height"};
-    if (!has_value && std::find(std::begin(kWithValue), std::end(kWithValue), a) !=
-                          std::end(kWithValue)) {
-      return fail(a + " needs a value");
     }
     if (a == "--schedule") {
       o.schedule_path = next();
@@ -182,6 +176,7 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
     } else {
       return fail("one model only, but got " + o.model_path + " and " + a);
     }
+    if (!missing.empty()) return fail("");
   }
   if (o.model_path.empty()) return fail("no model given (try --help)");
   if (o.width < 640 || o.height < 480) return fail("--width and --height must be at least 640 x 480");

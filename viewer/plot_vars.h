@@ -22,7 +22,8 @@ struct PlotVariable {
 constexpr int kPlotVariables = 12;
 const PlotVariable& PlotVariableAt(int i);
 
-// one sample a simulated second, the newest last, at most `capacity`
+// one sample a simulated second, the newest last, at most `capacity` (the plots show the last
+// mjMAXLINEPNT)
 class PlotHistory {
  public:
   explicit PlotHistory(size_t capacity = 1000) : capacity_(capacity) {}

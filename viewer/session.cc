@@ -16,14 +16,6 @@ std::unique_ptr<Session> Session::Create(const std::string& model_path,
   s->marks_ = NavigationMarks(options.mark_spacing);
   s->m_ = LoadModelWithMap(model_path, map.map, map.origin, map.z_m, map.group, error);
   if (!s->m_) return nullptr;
-  if (map.map) {
-    // the map spans a sea: MuJoCo's extent would grow to match and every near plane, light and
-    // marker scaled from it would go with it. The glider's own scene keeps its own extent.
-    sim::ModelPtr bare = sim::LoadModel(model_path, error);
-    if (!bare) return nullptr;
-    s->m_->stat.extent = bare->stat.extent;
-    for (int i = 0; i < 3; ++i) s->m_->stat.center[i] = bare->stat.center[i];
-  }
   auto g = sim::GliderModel::Find(s->m_.get(), error);
   if (!g) {
     *error = model_path + ": " + *error;
@@ -88,9 +80,6 @@ void Session::Record() {
   } else {
     state_ = Interpolate(replay_, d_->time);
   }
-  if (!track_.empty() && state_.t < track_.back().first) track_.clear();
-  if (track_.empty() || state_.t >= track_.back().first + 1) track_.push_back({state_.t, state_});
-  if (track_.size() > 5000) track_.erase(track_.begin());
   marks_.Track(state_);
   history_.Add(state_);
 }
@@ -115,7 +104,6 @@ bool Session::Advance(int steps, std::string* error) {
 void Session::Reset() {
   flight_->Reset();
   if (!replay_.empty()) d_->time = 0;
-  track_.clear();
   marks_ = NavigationMarks(marks_.spacing());
   history_.Clear();
   std::string ignored;

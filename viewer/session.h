@@ -1,5 +1,5 @@
 // One flight in the viewer: the model and data, the schedule or replay it follows, its log, its
-// track, marks and plot history. The model chooser's Restart builds a new session; Reset puts
+// track and marks. The model chooser's Restart builds a new session; Reset puts
 // this one back to its initial conditions.
 #ifndef GLIDER_VIEWER_SESSION_H_
 #define GLIDER_VIEWER_SESSION_H_
@@ -56,8 +56,8 @@ class Session {
   const std::string& model_path() const { return path_; }
   bool scheduled() const { return scheduled_; }
   bool replaying() const { return !replay_.empty(); }
-  const std::vector<std::pair<double, sim::GliderState>>& track() const { return track_; }
   NavigationMarks& marks() { return marks_; }
+  // one state a simulated second: the track the views draw and the plots' data
   const PlotHistory& history() const { return history_; }
 
  private:
@@ -75,9 +75,8 @@ class Session {
   bool log_open_ = false;
   long log_every_ = 1, steps_done_ = 0;
   sim::GliderState state_;
-  std::vector<std::pair<double, sim::GliderState>> track_;  // one point a simulated second
   NavigationMarks marks_;
-  PlotHistory history_;
+  PlotHistory history_{5000};
 };
 
 

@@ -446,6 +446,9 @@ TEST_F(MapModelTest, AddsTextureMaterialAndVisualGeomOnly) {
     EXPECT_EQ(with->ngeom, plain->ngeom + 1);
     EXPECT_EQ(with->ntex, plain->ntex + 1);
     EXPECT_EQ(with->nmat, plain->nmat + 1);
+    // the scene's statistics (extent, centre) are the glider's, not the sea's
+    EXPECT_EQ(with->stat.extent, plain->stat.extent);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(with->stat.center[i], plain->stat.center[i]);
 
     const int g = mj_name2id(with.get(), mjOBJ_GEOM, kMapElementName);
     const int mat = mj_name2id(with.get(), mjOBJ_MATERIAL, kMapElementName);
