@@ -64,6 +64,11 @@ std::optional<Schedule> Schedule::Parse(const std::string& text, const std::stri
   bool header = false;
   while (std::getline(in, raw)) {
     ++line;
+    // strtod would stop at a NUL and read "1\0abc" as 1: refuse it, naming its CSV column
+    if (const size_t nul = raw.find('\0'); nul != std::string::npos) {
+      const int col = 1 + static_cast<int>(std::count(raw.begin(), raw.begin() + nul, ','));
+      return fail(line, col, "NUL byte (not a text file?)");
+    }
     const std::string trimmed = Trim(raw);
     if (trimmed.empty() || trimmed[0] == '#') continue;  // blank lines and comments
     const std::vector<std::string> cells = SplitCsv(trimmed);

@@ -65,6 +65,17 @@ TEST(Schedule, Errors) {
             "m.csv:1:3: mb_kg and bladder_cc both drive the bladder: give one");
 }
 
+// a NUL byte would end the cell for strtod ("1\0abc" read as 1): it is an error at its line and
+// CSV column wherever it is, also in a comment
+TEST(Schedule, NulByteIsAnError) {
+  using namespace std::string_literals;
+  EXPECT_EQ(ErrorOf("t,pitch_deg\n0,1\0abc\n"s), "m.csv:2:2: NUL byte (not a text file?)");
+  EXPECT_EQ(ErrorOf("t,pitch_deg\n0,1\n5\0,2\n"s), "m.csv:3:1: NUL byte (not a text file?)");
+  EXPECT_EQ(ErrorOf("t,pitch_deg\0\n0,1\n"s), "m.csv:1:2: NUL byte (not a text file?)");
+  EXPECT_EQ(ErrorOf("# a, b\0\nt,pitch_deg\n0,1\n"s), "m.csv:1:2: NUL byte (not a text file?)");
+  EXPECT_EQ(ErrorOf("t,pitch_deg\n0,1\n\0\n"s), "m.csv:3:1: NUL byte (not a text file?)");
+}
+
 TEST(Schedule, MissingFile) {
   std::string error;
   EXPECT_FALSE(Schedule::Load("/nonexistent/m.csv", &error));
