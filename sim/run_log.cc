@@ -1,7 +1,6 @@
 #include "sim/run_log.h"
 
-#include <cerrno>
-#include <cstring>
+#include <cstdio>
 
 namespace glider::sim {
 
@@ -20,61 +19,28 @@ std::vector<double> RunRow(const GliderState& s) {
 }
 
 bool RunLog::Open(const std::string& path, std::string* error) {
-  path_ = path;
-  if (path == "-") {
-    file_ = stdout;
-  } else {
-    file_ = std::fopen((path + ".partial").c_str(), "w");
-    if (!file_) {
-      *error = path + ": cannot write: " + std::strerror(errno);
-      return false;
-    }
-  }
+  if (!out_.Open(path, error)) return false;
   const std::vector<std::string>& cols = RunColumns();
   for (size_t i = 0; i < cols.size(); ++i) {
-    std::fprintf(file_, "%s%s", i ? "," : "", cols[i].c_str());
+    std::fprintf(out_.get(), "%s%s", i ? "," : "", cols[i].c_str());
   }
-  std::fputc('\n', file_);
+  std::fputc('\n', out_.get());
   return true;
 }
 
 void RunLog::Write(const GliderState& s) {
+  if (!out_.is_open()) return;
   const std::vector<double> row = RunRow(s);
-  for (size_t i = 0; i < row.size(); ++i) std::fprintf(file_, "%s%.10g", i ? "," : "", row[i] + 0.0);  // no "-0"
-  std::fputc('\n', file_);
-}
-
-bool RunLog::Commit(std::string* error) {
-  if (file_ == stdout) {
-    std::fflush(stdout);
-    file_ = nullptr;
-    return true;
+  for (size_t i = 0; i < row.size(); ++i) {
+    std::fprintf(out_.get(), "%s%.10g", i ? "," : "", row[i] + 0.0);  // + 0.0: no "-0"
   }
-  const bool write_ok = std::ferror(file_) == 0;
-  const bool close_ok = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!write_ok || !close_ok || std::rename((path_ + ".partial").c_str(), path_.c_str()) != 0) {
-    *error = path_ + ": cannot complete the file: " + std::strerror(errno);
-    std::remove((path_ + ".partial").c_str());
-    return false;
-  }
-  return true;
+  std::fputc('\n', out_.get());
 }
 
-std::string RunLog::KeepPartial() {
-  if (file_ && file_ != stdout) std::fclose(file_);
-  file_ = nullptr;
-  return path_ + ".partial";
-}
+bool RunLog::Commit(std::string* error) { return out_.Commit(error); }
 
-void RunLog::Discard() {
-  if (file_ && file_ != stdout) {
-    std::fclose(file_);
-    std::remove((path_ + ".partial").c_str());
-  }
-  file_ = nullptr;
-}
+std::string RunLog::KeepPartial() { return out_.KeepPartial(); }
 
-RunLog::~RunLog() { Discard(); }
+void RunLog::Discard() { out_.Discard(); }
 
 }  // namespace glider::sim
