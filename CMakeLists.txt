@@ -13,6 +13,7 @@ add_compile_options(-Wall -Wextra)
 set(GLIDER_MUJOCO_VERSION "3.12.0")
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 include(FindMuJoCoWheel)
+include(Sanitizers)  # GLIDER_SANITIZE (off by default)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
@@ -24,6 +25,7 @@ option(GLIDER_BUILD_TESTS "build the tests" ON)
 option(GLIDER_BUILD_BENCH "build the benchmarks" ON)
 option(GLIDER_BUILD_VIEWER "build the pilot viewer (needs GLFW)" ON)
 option(GLIDER_BUILD_HAPTICS "build the device drivers: Falcon (libusb), gamepad, SpaceMouse" ON)
+option(GLIDER_BUILD_FUZZ "the libFuzzer targets in fuzz/ (clang; build dir of their own)" OFF)
 
 add_subdirectory(plugin)
 add_subdirectory(reference)
@@ -38,6 +40,10 @@ endif()
 
 if(GLIDER_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(GLIDER_BUILD_FUZZ)
+  add_subdirectory(fuzz)  # target `fuzz`; see fuzz/README.md
 endif()
 
 if(GLIDER_BUILD_TESTS)
