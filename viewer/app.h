@@ -58,6 +58,7 @@ struct App {
   double pick_x = 0, pick_y = 0;  // framebuffer pixels, bottom-up
   int steps_requested = 0;        // single steps from the panel or the S key
   bool reset = false, restart = false;
+  bool ui_stale = false;          // the panel shows values changed since: redraw it once
 };
 
 // the viewer of this process
@@ -83,8 +84,10 @@ void RunScriptEvent(const ScriptEvent& e, int height);
 // -- app_draw.cc
 void DrawViews(const mjrRect& area);
 void DrawPanel(const mjrRect& panel, const mjrRect& views);
-bool WriteLayout(const std::string& path, int w, int h);
-bool SaveScreenshot(const std::string& path, int w, int h);
+std::string LayoutJson(int w, int h);  // where every view and control is, for tests and tools
+// the layout JSON and the window as a PNG; false with a message naming the path
+bool WriteLayout(const std::string& path, int w, int h, std::string* error);
+bool SaveScreenshot(const std::string& path, int w, int h, std::string* error);
 
 }  // namespace glider::viewer
 

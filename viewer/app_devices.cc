@@ -61,15 +61,27 @@ std::unique_ptr<haptics::InputDevice> OpenDevice(const ViewerOptions& o, std::st
 
 }  // namespace
 
-std::unique_ptr<PilotInput> MakePilotInput(const ViewerOptions& options, std::string* error) {
+std::string MappingKind(const ViewerOptions& options) {
   // the emulated Falcon is a Falcon to the mapping
-  const std::string kind = options.device == "falcon-emulator" ? "falcon" : options.device;
-  haptics::AxisMapping mapping = haptics::AxisMapping::Defaults(kind);
-  if (!options.mapping_path.empty()) {
-    auto loaded = haptics::AxisMapping::Load(options.mapping_path, error);
-    if (!loaded) return nullptr;
-    mapping = std::move(*loaded);
+  return options.device == "falcon-emulator" ? "falcon" : options.device;
+}
+
+std::optional<haptics::AxisMapping> LoadMapping(const ViewerOptions& options, std::string* error) {
+  const std::string kind = MappingKind(options);
+  if (options.mapping_path.empty()) return haptics::AxisMapping::Defaults(kind);
+  auto loaded = haptics::AxisMapping::Load(options.mapping_path, error);
+  if (!loaded) return std::nullopt;
+  if (!loaded->device().empty() && loaded->device() != kind) {
+    *error = options.mapping_path + ": a mapping for the " + loaded->device() +
+             " (its device line), but the viewer flies with the " + kind +
+             (options.device == "keyboard" ? " (no --device given)" : " (--device)");
+    return std::nullopt;
   }
+  return loaded;
+}
+
+std::unique_ptr<PilotInput> MakePilotInput(const ViewerOptions& options,
+                                           haptics::AxisMapping mapping, std::string* error) {
   std::unique_ptr<haptics::InputDevice> device;
   if (options.device != "keyboard") {
     device = OpenDevice(options, error);

@@ -3,10 +3,10 @@
 #include "viewer/app.h"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <vector>
 
+#include "sim/output_file.h"
 #include "viewer/overlays.h"
 #include "viewer/png_writer.h"
 
@@ -90,9 +90,8 @@ void DrawPanel(const mjrRect& panel, const mjrRect& views) {
                 &app->con);
 }
 
-bool WriteLayout(const std::string& path, int w, int h) {
-  const std::string tmp = path + ".partial";
-  std::ofstream out(tmp);
+std::string LayoutJson(int w, int h) {
+  std::ostringstream out;
   auto rect = [&](const mjrRect& r, bool top_left) {  // -> [x, y from the top, width, height]
     const int top = top_left ? r.bottom : h - r.bottom - r.height;
     return "[" + std::to_string(r.left) + ", " + std::to_string(top) + ", " +
@@ -127,17 +126,18 @@ bool WriteLayout(const std::string& path, int w, int h) {
     first = false;
   }
   out << "\n  }\n}\n";
-  out.close();
-  if (!out) return false;
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
+  return out.str();
 }
 
-bool SaveScreenshot(const std::string& path, int w, int h) {
+// through sim::OutputFile: never half a file, never a device node or symlink replaced
+bool WriteLayout(const std::string& path, int w, int h, std::string* error) {
+  return sim::OutputFile::WriteAll(path, LayoutJson(w, h), error);
+}
+
+bool SaveScreenshot(const std::string& path, int w, int h, std::string* error) {
   std::vector<unsigned char> rgb(static_cast<size_t>(3) * w * h);
   mjr_readPixels(rgb.data(), nullptr, {0, 0, w, h}, &app->con);
-  return WritePng(path, rgb.data(), w, h);
+  return WritePng(path, rgb.data(), w, h, error);
 }
 
 // the scene, the GL context (the model's textures, the map among them), the locator inset and

@@ -25,11 +25,13 @@ static void HandleAction(PanelAction action) {
 
 void HandleKey(int key) {
   PanelValues& v = app->ui.values();
+  // Enter, Esc or Space close the error box; R closes it and resets (after a failed flight)
   if (!app->error_box.empty()) {
-    if (key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_SPACE) {
+    if (key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_SPACE ||
+        key == GLFW_KEY_R) {
       app->error_box.clear();
     }
-    return;
+    if (key != GLFW_KEY_R) return;
   }
   if (app->input && app->input->keyboard().OnKey(key)) return;
   switch (key) {
@@ -47,7 +49,9 @@ void HandleKey(int key) {
     case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: v.speed_log2 = std::max(0, v.speed_log2 - 1); break;
     default: return;
   }
-  app->ui.Update(&app->uistate, &app->con);  // radio, slider and select follow
+  // the radio, slider and select follow once this frame's events are done: redrawing the whole
+  // panel for every key (thousands in one scripted frame) cost 10 ms and GL memory each
+  app->ui_stale = true;
 }
 
 // (x, y): framebuffer pixels, bottom-up
@@ -66,10 +70,14 @@ void HandleButton(bool press, double x, double y) {
     st.buttontime = glfwGetTime();
     st.dragrect = st.mouserect;
     st.dragbutton = mjBUTTON_LEFT;
+    // a click closes the error box; over the panel it also works the control it is on (Reset,
+    // Restart), over the views it does nothing else
     if (!app->error_box.empty()) {
       app->error_box.clear();
-      st.dragrect = 0;
-      return;
+      if (!app->ui.OwnsMouse(&st)) {
+        st.dragrect = 0;
+        return;
+      }
     }
   } else {
     st.type = mjEVENT_RELEASE;

@@ -81,12 +81,21 @@ int Run(int argc, char** argv) {
   }
   app->ui.values().feedback = o.force_feedback;
 
+  // the mapping (the keyboard's too) before any window, so that a bad file is exit 2 anywhere
+  auto mapping = LoadMapping(o, &error);
+  if (!mapping) return Fail(error);
+  if (o.device == "keyboard") {
+    app->input = MakePilotInput(o, std::move(*mapping), &error);
+    if (!app->input || !app->input->CheckModel(app->session->model(), &error)) return Fail(error);
+  }
   if (!glfwInit()) return Fail("cannot open a window (no display?)", 1);
   // devices after glfwInit: the gamepad reads GLFW's joystick state
-  app->input = MakePilotInput(o, &error);
-  if (!app->input || !app->input->CheckModel(app->session->model(), &error)) {
-    glfwTerminate();
-    return Fail(error);
+  if (!app->input) {
+    app->input = MakePilotInput(o, std::move(*mapping), &error);
+    if (!app->input || !app->input->CheckModel(app->session->model(), &error)) {
+      glfwTerminate();
+      return Fail(error);
+    }
   }
   app->window = glfwCreateWindow(o.width, o.height, "glider-viewer", nullptr, nullptr);
   if (!app->window) {
@@ -126,7 +135,7 @@ int Run(int argc, char** argv) {
       app->reset = false;
       s.Reset();
       CurrentToPanel();
-      app->ui.Update(&app->uistate, &app->con);
+      app->ui_stale = true;
     }
 
     // pilot input, then the simulation
@@ -161,9 +170,12 @@ int Run(int argc, char** argv) {
       app->ui.values().run = 0;  // the flight stays on screen; the box says when it failed
       app->error_box = error;
       std::fprintf(stderr, "glider-viewer: %s\n", error.c_str());
-      app->ui.Update(&app->uistate, &app->con);
+      app->ui_stale = true;
     }
-    app->input->Feedback(s.model(), s.data(), s.glider(), app->ui.values().feedback);
+    // a failed flight's data may be half-way through its last step: no contact forces from it,
+    // and the grip is let go
+    app->input->Feedback(s.model(), s.data(), s.glider(),
+                         app->ui.values().feedback && s.failure().empty());
 
     // a click in the views, against the views as they were last drawn
     if (app->pick) {
@@ -194,19 +206,23 @@ int Run(int argc, char** argv) {
     // above the scale bars
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, {views.left, 36, views.width, views.height - 36},
                 status, nullptr, &app->con);
+    if (app->ui_stale) {
+      app->ui.Update(&app->uistate, &app->con);
+      app->ui_stale = false;
+    }
     app->ui.Refresh(&app->uistate, &app->con, DeviceStatus());
     app->ui.Render(&app->uistate, &app->con);
     if (!app->error_box.empty()) DrawErrorBox(views, app->error_box, &app->con);
 
     if (frame == 0 && !o.ui_layout_path.empty()) app->layout_path = o.ui_layout_path;
     if (!app->layout_path.empty()) {
-      if (!WriteLayout(app->layout_path, w, h)) return Fail("cannot write " + app->layout_path, 1);
+      if (!WriteLayout(app->layout_path, w, h, &error)) return Fail(error, 1);
       app->layout_path.clear();
     }
     if (app->screenshot || last) {
       const std::string path = app->screenshot_path.empty() ? o.screenshot : app->screenshot_path;
-      if (!path.empty() && !SaveScreenshot(path, w, h)) {
-        std::fprintf(stderr, "glider-viewer: cannot write %s\n", path.c_str());
+      if (!path.empty() && !SaveScreenshot(path, w, h, &error)) {
+        std::fprintf(stderr, "glider-viewer: %s\n", error.c_str());
         if (last) return 1;
       }
       app->screenshot = false;

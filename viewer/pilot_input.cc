@@ -12,13 +12,17 @@ PilotInput::PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::Ax
     : keyboard_mapping_(haptics::AxisMapping::Defaults("keyboard")),
       mouse_mapping_(MouseDevice::DefaultMapping()),
       device_(std::move(device)),
-      mapping_(std::move(mapping)) {}
+      mapping_(std::move(mapping)) {
+  // without a device the mapping is the keyboard's
+  if (!device_) keyboard_mapping_ = mapping_;
+}
 
 bool PilotInput::CheckModel(const mjModel* m, std::string* error) const {
   std::vector<std::string> actuators;
   for (int i = 0; i < m->nu; ++i) actuators.push_back(mj_id2name(m, mjOBJ_ACTUATOR, i));
-  if (!device_) return true;
-  return mapping_.Check(device_->AxisNames(), actuators, error);
+  // the keyboard's own defaults cover every glider actuator there is, whether a model has it
+  if (!device_ && mapping_.source().rfind("defaults:", 0) == 0) return true;
+  return mapping_.Check(device_ ? device_->AxisNames() : keyboard_.AxisNames(), actuators, error);
 }
 
 // normalised commands of the named actuators: -1 at the low end of ctrlrange, +1 at the high end
@@ -95,7 +99,7 @@ void PilotInput::Feedback(const mjModel* m, const mjData* d, const sim::GliderMo
     if (k < static_cast<int>(axes_now.size())) axes[k] = axes_now[k];
     if (auto a = mapping_.AxisFor(names[k], commands)) target[k] = *a;
   }
-  GliderContactForce(m, d, g, contact.data());
+  if (enabled) GliderContactForce(m, d, g, contact.data());
   if (indicator_) indicator_(device_active_, enabled);
   last_force_ = device_active_ ? haptics::FeedbackForce(mapping_.feedback, axes, target, contact)
                                : std::array<double, 3>{0, 0, 0};

@@ -23,19 +23,22 @@ namespace glider::viewer {
 
 class PilotInput {
  public:
-  // device may be null (keyboard only); its mapping is checked against the device's axes
+  // device may be null (keyboard only: then the mapping is the keyboard's); CheckModel checks
+  // the mapping against the device's (or the keyboard's) axes
   PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping);
 
   KeyboardDevice& keyboard() { return keyboard_; }
   MouseDevice& mouse() { return mouse_; }
   haptics::InputDevice* device() { return device_.get(); }
-  // checks the mapping's actuators against a model; false with a message naming the line
+  // checks the mapping's axes and actuators against the device and a model; false with a
+  // message naming the file and line
   bool CheckModel(const mjModel* m, std::string* error) const;
 
   // reads the devices and writes d->ctrl of the mapped actuators (unless `hold`: a schedule or
   // replay drives them, the devices are only read); dt is the real time since the last call
   void Update(const mjModel* m, mjData* d, double dt, bool hold);
-  // force feedback from the commands and the glider's contact force, sent to the device
+  // force feedback from the commands and the glider's contact force, sent to the device (zero
+  // when not enabled: then d's contacts are not read)
   void Feedback(const mjModel* m, const mjData* d, const sim::GliderModel& g, bool enabled);
   // buttons of the connected device pressed since the last call (by name, rising edges)
   std::vector<std::string> TakeButtonPresses();

@@ -1,8 +1,11 @@
 #include "viewer/png_writer.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
+
+#include "sim/output_file.h"
 
 namespace glider::viewer {
 namespace {
@@ -30,7 +33,7 @@ void Chunk(std::vector<unsigned char>* out, const char* type, const std::vector<
 
 }  // namespace
 
-bool WritePng(const std::string& path, const unsigned char* rgb, int width, int height) {
+std::string EncodePng(const unsigned char* rgb, int width, int height) {
   // raw scanlines, top row first, each with filter type 0
   std::vector<unsigned char> raw;
   raw.reserve(static_cast<size_t>(height) * (3 * width + 1));
@@ -65,10 +68,12 @@ bool WritePng(const std::string& path, const unsigned char* rgb, int width, int 
   Chunk(&png, "IHDR", ihdr);
   Chunk(&png, "IDAT", z);
   Chunk(&png, "IEND", {});
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) return false;
-  const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-  return std::fclose(f) == 0 && ok;
+  return std::string(png.begin(), png.end());
+}
+
+bool WritePng(const std::string& path, const unsigned char* rgb, int width, int height,
+              std::string* error) {
+  return sim::OutputFile::WriteAll(path, EncodePng(rgb, width, height), error);
 }
 
 }  // namespace glider::viewer

@@ -75,8 +75,7 @@ bool Session::CloseLog(std::string* error) {
 
 void Session::Record() {
   if (replay_.empty()) {
-    sim::UpdateReadouts(m_.get(), d_.get());
-    state_ = sim::ReadState(m_.get(), d_.get(), g_);
+    state_ = flight_->State();
   } else {
     state_ = Interpolate(replay_, d_->time);
   }
@@ -85,16 +84,27 @@ void Session::Record() {
 }
 
 bool Session::Advance(int steps, std::string* error) {
+  if (!failure_.empty()) {
+    *error = failure_;
+    return false;
+  }
   if (!replay_.empty()) {
     d_->time += steps * m_->opt.timestep;
     PoseFromState(m_.get(), d_.get(), g_, Interpolate(replay_, d_->time));
   } else {
     for (int k = 0; k < steps; ++k) {
-      if (!flight_->Step(error)) return false;
-      if (log_open_ && ++steps_done_ % log_every_ == 0) {
-        sim::UpdateReadouts(m_.get(), d_.get());
-        log_.Write(sim::ReadState(m_.get(), d_.get(), g_));
+      if (!flight_->Step(error)) {
+        // nothing of the failed step is recorded: what is on screen is the flight up to it
+        failure_ = *error;
+        if (log_open_) {
+          log_open_ = false;
+          failure_ += "\n(the log up to then is in " + log_.KeepPartial() + ")";
+        }
+        failure_ += "\nReset (R) or Restart to fly again";
+        *error = failure_;
+        return false;
       }
+      if (log_open_ && ++steps_done_ % log_every_ == 0) log_.Write(flight_->State());
     }
   }
   Record();
@@ -102,6 +112,7 @@ bool Session::Advance(int steps, std::string* error) {
 }
 
 void Session::Reset() {
+  failure_.clear();
   flight_->Reset();
   if (!replay_.empty()) d_->time = 0;
   marks_ = NavigationMarks(marks_.spacing());

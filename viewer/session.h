@@ -39,9 +39,13 @@ class Session {
                                          std::string* error);
   ~Session();
 
-  // advances `steps` steps (or the replay clock by as much); false with a message if the
-  // flight diverged (the session then stays where it was)
+  // advances `steps` steps (or the replay clock by as much); false with a message naming the
+  // simulated time if MuJoCo failed or the flight diverged. The session then stays failed: its
+  // state, track, marks and plots stay as they were last recorded, the log ends (its rows kept as
+  // "<log>.partial", as glider-run keeps them) and Advance fails again until Reset.
   bool Advance(int steps, std::string* error);
+  // why the flight failed ("" while it flies)
+  const std::string& failure() const { return failure_; }
   // back to the initial conditions; the track, marks and plots start again
   void Reset();
   // after Advance: the pilot's state now, recorded in the track, marks and plots
@@ -75,6 +79,7 @@ class Session {
   bool log_open_ = false;
   long log_every_ = 1, steps_done_ = 0;
   sim::GliderState state_;
+  std::string failure_;
   NavigationMarks marks_;
   PlotHistory history_{5000};
 };

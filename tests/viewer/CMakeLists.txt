@@ -2,3 +2,5 @@
 glider_test(geo_map_test glider_viewer_geo)
 # the command line, input scripts, model catalog, keyboard and pilot input (no window needed)
 glider_test(viewer_input_test glider_viewer_lib)
+# the screenshot writer: PNG bytes, device nodes and symlinks kept, failed writes leave no trace
+glider_test(png_writer_test glider_viewer_lib)

@@ -11,6 +11,7 @@
 
 #include "sim/flight.h"
 #include "test_util.h"
+#include "viewer/app_devices.h"
 #include "viewer/input_script.h"
 #include "viewer/keyboard_device.h"
 #include "viewer/model_catalog.h"
@@ -303,6 +304,57 @@ TEST_F(PilotInputTest, ContactWithTheSeabedPushesTheGripUp) {
   EXPECT_LT(dev->force[0], 0);
   EXPECT_LE(std::hypot(dev->force[0], dev->force[1], dev->force[2]),
             input.feedback().max_force_n + 1e-9);
+}
+
+// --mapping with the keyboard (no --device): read, checked and flown, no longer ignored
+TEST_F(PilotInputTest, AKeyboardMappingIsCheckedAndFlown) {
+  ViewerOptions o;  // the keyboard
+  std::string error;
+  auto defaults = LoadMapping(o, &error);
+  ASSERT_TRUE(defaults) << error;
+  EXPECT_EQ(defaults->source(), "defaults:keyboard");
+  o.mapping_path = WriteTemp("kbd_bad.map", "# comment\naxis mass_x mass_x position dead_zone=2\n");
+  EXPECT_FALSE(LoadMapping(o, &error));
+  EXPECT_NE(error.find("kbd_bad.map:2:"), std::string::npos) << error;
+  o.mapping_path = "/nonexistent/keys.map";
+  EXPECT_FALSE(LoadMapping(o, &error));
+  EXPECT_NE(error.find("/nonexistent/keys.map: cannot open"), std::string::npos) << error;
+  o.mapping_path = WriteTemp("kbd_falcon.map", "device falcon\naxis y bladder position\n");
+  EXPECT_FALSE(LoadMapping(o, &error));
+  EXPECT_NE(error.find("kbd_falcon.map: a mapping for the falcon"), std::string::npos) << error;
+
+  auto m = sim::LoadModel(SourcePath("models/slocum_paper/slocum_paper.xml"), &error);
+  ASSERT_TRUE(m) << error;
+  sim::DataPtr d(mj_makeData(m.get()));
+  auto g = sim::GliderModel::Find(m.get(), &error);
+  ASSERT_TRUE(g) << error;
+  // an axis the keyboard has not, an actuator the model has not: named by line
+  o.mapping_path = WriteTemp("kbd_axes.map", "axis y bladder position\n"
+                                             "axis mass_x ballast position\n");
+  auto wrong = LoadMapping(o, &error);
+  ASSERT_TRUE(wrong) << error;
+  auto input = MakePilotInput(o, *wrong, &error);
+  ASSERT_TRUE(input) << error;
+  EXPECT_FALSE(input->CheckModel(m.get(), &error));
+  EXPECT_NE(error.find("kbd_axes.map:1: axis 'y' is not on this device"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("kbd_axes.map:2: actuator 'ballast' is not in the model"),
+            std::string::npos) << error;
+
+  // a mapping with the mass alone: the bladder keys do nothing, the mass keys still work
+  o.mapping_path = WriteTemp("kbd_mass.map", "device keyboard\naxis mass_x mass_x position "
+                                             "dead_zone=0\n");
+  auto mass_only = LoadMapping(o, &error);
+  ASSERT_TRUE(mass_only) << error;
+  input = MakePilotInput(o, *mass_only, &error);
+  ASSERT_TRUE(input) << error;
+  ASSERT_TRUE(input->CheckModel(m.get(), &error)) << error;
+  const double bladder0 = d->ctrl[g->bladder], mass0 = d->ctrl[g->mass_x];
+  for (int i = 0; i < 3; ++i) input->keyboard().OnKey(GLFW_KEY_PAGE_DOWN);
+  input->keyboard().OnKey(GLFW_KEY_UP);
+  input->Update(m.get(), d.get(), 0.016, false);
+  EXPECT_EQ(d->ctrl[g->bladder], bladder0);
+  EXPECT_GT(d->ctrl[g->mass_x], mass0);
 }
 
 }  // namespace
