@@ -5,12 +5,14 @@
 
 #include "plugin/physics/flow.h"
 #include "plugin/physics/frames.h"
+#include "sim/mujoco_guard.h"
 
 namespace glider::sim {
 namespace {
 
 constexpr double kRad = M_PI / 180;
 constexpr double kMaxSpeed = 50;  // m/s: beyond this a glider state has diverged
+constexpr double kMaxCurrent = 10;  // m/s: the fastest tidal races run at about 5 m/s
 
 std::string Where(const Schedule& s, const Schedule::Entry& e) {
   return s.origin() + ":" + std::to_string(e.line) + ":" + std::to_string(e.column) + ": ";
@@ -24,15 +26,10 @@ std::unique_ptr<Flight> Flight::Create(mjModel* m, mjData* d, std::optional<Sche
   std::optional<GliderModel> g = GliderModel::Find(m, error);
   if (!g) return nullptr;
   f->glider_ = *g;
+  if (!CheckOptions(m, f->glider_, options, error)) return nullptr;
   f->schedule_ = std::move(schedule);
   f->options_ = options;
-  if (options.dt) {
-    if (!(*options.dt > 0 && *options.dt <= 1)) {
-      *error = "timestep must be in (0, 1] s";
-      return nullptr;
-    }
-    m->opt.timestep = *options.dt;
-  }
+  if (options.dt) m->opt.timestep = *options.dt;
   // the autopilot's output limits are the mass drive's set-point range
   PitchGains gains = options.pitch;
   if (f->glider_.mass_x >= 0) {
@@ -40,9 +37,64 @@ std::unique_ptr<Flight> Flight::Create(mjModel* m, mjData* d, std::optional<Sche
     gains.umax = m->actuator_ctrlrange[2 * f->glider_.mass_x + 1];
   }
   f->pitch_ = PitchController(gains);
-  f->Reset();
+  if (!f->Reset(error)) return nullptr;
   if (!f->CheckRanges(error)) return nullptr;
   return f;
+}
+
+bool Flight::CheckOptions(const mjModel* m, const GliderModel& g, const FlightOptions& o,
+                          std::string* error) {
+  char buf[400];
+  auto fail = [&](const char* format, double value, double limit) {
+    std::snprintf(buf, sizeof(buf), format, value, limit);
+    *error = buf;
+    return false;
+  };
+  // the timestep: the option's, else the model's own
+  const double dt = o.dt.value_or(m->opt.timestep);
+  const std::string whose = o.dt ? "timestep %g s" : "the model's <option timestep=\"%g\">";
+  if (!(std::isfinite(dt) && dt > 0 && dt <= 1)) {
+    return fail((whose + " must be in (0, %g] s").c_str(), dt, 1);
+  }
+  if (o.enforce_max_timestep && dt > g.max_timestep * (1 + 1e-9)) {
+    return fail((whose + " is larger than this glider's accuracy limit, %g s (plugin config "
+                 "max_timestep, measured in docs/benchmarks.md): flights beyond it come out "
+                 "wrong").c_str(), dt, g.max_timestep);
+  }
+  // the current: the option's, else the model's opt.wind
+  if (o.current_mps) {
+    if (!(std::isfinite(*o.current_mps) && *o.current_mps >= 0 && *o.current_mps <= kMaxCurrent)) {
+      return fail("current intensity %g m/s is out of range: ocean currents are 0 to %g m/s",
+                  *o.current_mps, kMaxCurrent);
+    }
+    if (!std::isfinite(o.current_alpha_deg) || !std::isfinite(o.current_beta_deg)) {
+      return fail("current angles must be finite (alpha_c %g deg, beta_c %g deg)",
+                  o.current_alpha_deg, o.current_beta_deg);
+    }
+  } else {
+    const double* w = m->opt.wind;
+    const double speed = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (!(std::isfinite(speed) && speed <= kMaxCurrent)) {
+      return fail("the model's <option wind> (the current) is %g m/s: it must be finite and at "
+                  "most %g m/s", speed, kMaxCurrent);
+    }
+  }
+  const double* gravity = m->opt.gravity;
+  const double g_norm = std::sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] +
+                                  gravity[2] * gravity[2]);
+  if (!(std::isfinite(g_norm) && g_norm <= 100)) {
+    return fail("the model's <option gravity> is %g m/s^2: it must be finite and at most %g",
+                g_norm, 100);
+  }
+  if (o.depth0 && !(std::isfinite(*o.depth0) && *o.depth0 >= 0 && *o.depth0 <= g.crush_depth)) {
+    return fail("initial depth %g m is out of range: 0 to the glider's crush depth, %g m",
+                *o.depth0, g.crush_depth);
+  }
+  if (o.heading_deg && !std::isfinite(*o.heading_deg)) {
+    *error = "initial heading must be a finite number of degrees";
+    return false;
+  }
+  return true;
 }
 
 bool Flight::CheckRanges(std::string* error) const {
@@ -104,15 +156,16 @@ bool Flight::CheckRanges(std::string* error) const {
     range(glider_.rudder, 1 / kRad, 0, &lo, &hi);
     if (!check(Column::kRudderDeg, lo, hi, "deg")) return false;
   }
-  if (!check(Column::kCurrentMps, 0, 10, "m/s")) return false;
+  if (!check(Column::kCurrentMps, 0, kMaxCurrent, "m/s")) return false;
   return true;
 }
 
-void Flight::Reset() {
-  if (m_->nkey > 0) {
-    mj_resetDataKeyframe(m_, d_, 0);
-  } else {
-    mj_resetData(m_, d_);
+bool Flight::Reset(std::string* error) {
+  failed_.clear();
+  if (!GuardedCall(m_->nkey > 0 ? +[](const mjModel* m, mjData* d) { mj_resetDataKeyframe(m, d, 0); }
+                                : +[](const mjModel* m, mjData* d) { mj_resetData(m, d); },
+                   m_, d_, error)) {
+    return false;
   }
   mjtNum* qpos = d_->qpos + m_->jnt_qposadr[m_->body_jntadr[glider_.hull]];
   if (options_.depth0) qpos[2] = -*options_.depth0;
@@ -130,9 +183,10 @@ void Flight::Reset() {
     for (int i = 0; i < 3; ++i) m_->opt.wind[i] = v[i];
   }
   pitch_.Reset();
-  mj_forward(m_, d_);
+  if (!GuardedForward(m_, d_, error)) return false;
   act_at_forward_ = glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
   mb_at_zero_ = NetBuoyancyAtZeroBladder();
+  return true;
 }
 
 double Flight::LocalDensity() const {
@@ -178,12 +232,26 @@ void Flight::ApplySchedule() {
 }
 
 bool Flight::Step(std::string* error) {
+  if (!failed_.empty()) {
+    *error = failed_ + " (reset the flight to go on)";
+    return false;
+  }
   ApplySchedule();
   act_at_forward_ = glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
   const int bad_before = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                          d_->warning[mjWARN_BADQPOS].number;
   const double t = d_->time;
-  mj_step(m_, d_);
+  char where[96];
+  std::snprintf(where, sizeof(where), "at t = %.3f s (timestep %g s)", t, m_->opt.timestep);
+  std::string mujoco_error;
+  if (!GuardedStep(m_, d_, &mujoco_error)) {
+    failed_ = "the simulation failed " + std::string(where) + ": " + mujoco_error;
+    if (mujoco_error.find("out of memory") != std::string::npos) {
+      failed_ += " (the model's <size memory> is too small for this flight)";
+    }
+    *error = failed_;
+    return false;
+  }
   const int bad_after = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                         d_->warning[mjWARN_BADQPOS].number;
   bool ok = bad_after == bad_before;
@@ -194,16 +262,29 @@ bool Flight::Step(std::string* error) {
     ok = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < kMaxSpeed;
   }
   if (!ok) {
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "the simulation diverged at t = %.3f s (timestep %g s): "
-                  "non-finite or runaway state", t, m_->opt.timestep);
-    *error = buf;
+    failed_ = "the simulation diverged " + std::string(where) + ": non-finite or runaway state";
+    *error = failed_;
+    return false;
   }
-  return ok;
+  const double depth = -d_->qpos[m_->jnt_qposadr[m_->body_jntadr[glider_.hull]] + 2];
+  if (depth > glider_.crush_depth) {
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "the glider passed its crush depth of %g m at t = %.3f s "
+                  "(depth %.1f m, plugin config crush_depth): the hull would implode there",
+                  glider_.crush_depth, d_->time, depth);
+    failed_ = buf;
+    *error = failed_;
+    return false;
+  }
+  return true;
 }
 
 GliderState Flight::State() const {
-  UpdateReadouts(m_, d_);
+  // a failed step may have left the data mid-way: then the state is read as it stands
+  if (failed_.empty()) {
+    std::string ignored;
+    GuardedCall(UpdateReadouts, m_, d_, &ignored);
+  }
   return ReadState(m_, d_, glider_);
 }
 

@@ -24,6 +24,8 @@ struct FlightOptions {
   std::optional<double> depth0;       // initial CB depth, m
   std::optional<double> heading_deg;  // initial compass heading, deg
   PitchGains pitch;                   // autopilot gains
+  bool enforce_max_timestep = true;   // refuse timesteps beyond the model's max_timestep (the
+                                      // benchmarks that measure that limit switch it off)
 };
 
 class Flight {
@@ -33,11 +35,15 @@ class Flight {
   static std::unique_ptr<Flight> Create(mjModel* m, mjData* d, std::optional<Schedule> schedule,
                                         const FlightOptions& options, std::string* error);
 
-  // back to the initial conditions (keyframe 0 if the model has one, then the options)
-  void Reset();
+  // back to the initial conditions (keyframe 0 if the model has one, then the options); false
+  // with MuJoCo's message if MuJoCo failed
+  bool Reset(std::string* error = nullptr);
   // applies the schedule at the current time and advances one step; false with a message
-  // (naming the simulated time) if the state diverged
+  // naming the simulated time if MuJoCo failed, the state diverged or the glider passed its
+  // crush depth. A failed flight stays failed (and its data as it was) until Reset.
   bool Step(std::string* error);
+  // why the flight failed, "" while it has not
+  const std::string& failure() const { return failed_; }
   // the pilot's state now
   GliderState State() const;
   // the glider's parts in the model
@@ -49,6 +55,9 @@ class Flight {
 
  private:
   Flight(mjModel* m, mjData* d) : m_(m), d_(d) {}
+  // the options and the model's own options against what physics allows
+  static bool CheckOptions(const mjModel* m, const GliderModel& g, const FlightOptions& o,
+                           std::string* error);
   bool CheckRanges(std::string* error) const;
   double LocalDensity() const;              // water density at the CB (plugin sensor), kg/m^3
   double NetBuoyancyAtZeroBladder() const;  // from the sensors of the last forward pass, kg
@@ -62,6 +71,7 @@ class Flight {
   PitchController pitch_;
   double mb_at_zero_ = 0;       // net buoyancy with the bladder at zero, kg
   double act_at_forward_ = 0;   // bladder activation when the sensors were last computed, L
+  std::string failed_;          // why the flight failed, "" while it flies
 };
 
 }  // namespace glider::sim

@@ -6,6 +6,7 @@
 
 #include "plugin/physics/flow.h"
 #include "plugin/physics/frames.h"
+#include "sim/mujoco_guard.h"
 #include "sim/plugin_library.h"
 
 namespace glider::sim {
@@ -35,6 +36,7 @@ int ActuatedJointQpos(const mjModel* m, int actuator) {
 }  // namespace
 
 ModelPtr LoadModel(const std::string& path, std::string* error) {
+  InstallMujocoMessages();
   if (!LoadGliderPlugin(error)) return nullptr;
   if (!std::ifstream(path).good()) {
     *error = path + ": cannot open model file";
@@ -69,6 +71,11 @@ std::optional<GliderModel> GliderModel::Find(const mjModel* m, std::string* erro
   if (site && *site) g.cb_site = mj_name2id(m, mjOBJ_SITE, site);
   const char* rho = mj_getPluginConfig(m, g.instance, "water_density");
   if (rho && *rho) g.density = std::strtod(rho, nullptr);
+  // the plugin checked these keys when the model compiled
+  const char* max_dt = mj_getPluginConfig(m, g.instance, "max_timestep");
+  if (max_dt && *max_dt) g.max_timestep = std::strtod(max_dt, nullptr);
+  const char* crush = mj_getPluginConfig(m, g.instance, "crush_depth");
+  if (crush && *crush) g.crush_depth = std::strtod(crush, nullptr);
   for (int s = 0; s < m->nsensor; ++s) {
     if (m->sensor_type[s] == mjSENS_PLUGIN && m->sensor_plugin[s] == g.instance) {
       g.sensor_adr = m->sensor_adr[s];

@@ -36,6 +36,8 @@ struct GliderModel {
   int rudder_qpos = -1;      // qpos address of the rudder hinge
   double rrx_neutral = 0;    // r_rx at slide position 0, m
   double density = 1025;     // water density of the plugin config, kg/m^3
+  double max_timestep = 1;   // largest accurate timestep (config max_timestep), s
+  double crush_depth = 11000;  // deeper the hull implodes (config crush_depth), m
 
   // finds the first glider of a model; nullopt with a message if it has none
   static std::optional<GliderModel> Find(const mjModel* m, std::string* error);

@@ -76,7 +76,32 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"key=\"K_D0\" value=\"2\"", "key=\"K_D0\" value=\"two\"",
                   "config key 'K_D0': expected 1 number(s)"},
         BadConfig{"key=\"volume\" value=\"0.057\"", "key=\"volume\" value=\"-0.057\"",
-                  "config key 'volume': must be positive"},
+                  "config key 'volume': must be in (0, 10] m^3"},
+        BadConfig{"key=\"volume\" value=\"0.057\"", "key=\"volume\" value=\"1e308\"",
+                  "config key 'volume': value '1e308' is out of range"},
+        BadConfig{"key=\"volume\" value=\"0.057\"", "key=\"volume\" value=\"57\"",
+                  "config key 'volume': must be in (0, 10] m^3"},
+        BadConfig{"key=\"rudder_area\" value=\"0.015\"", "key=\"rudder_area\" value=\"1e308\"",
+                  "config key 'rudder_area': value '1e308' is out of range"},
+        BadConfig{"key=\"rudder_area\" value=\"0.015\"", "key=\"rudder_area\" value=\"15\"",
+                  "config key 'rudder_area': must be in (0, 10] m^2"},
+        BadConfig{"key=\"K_D0\" value=\"2\"", "key=\"K_D0\" value=\"1e300\"",
+                  "config key 'K_D0': value '1e300' is out of range"},
+        BadConfig{"key=\"Z_qdot\" value=\"3.61\"", "key=\"Z_qdot\" value=\"50\"",
+                  "config key 'Z_qdot': coupling too large"},
+        BadConfig{"key=\"I_A\" value=\"0.4 0.5 0.7\"", "key=\"I_A\" value=\"0.4 50 0.7\"",
+                  "config key 'I_A': the pitch added inertia is too large for lagged feedback"},
+        BadConfig{"key=\"crush_depth\" value=\"300\"", "key=\"crush_depth\" value=\"-5\"",
+                  "config key 'crush_depth': must be in (0, 11000] m"},
+        BadConfig{"key=\"crush_depth\" value=\"300\"", "key=\"crush_depth\" value=\"2e4\"",
+                  "config key 'crush_depth': must be in (0, 11000] m"},
+        BadConfig{"<config key=\"crush_depth\" value=\"300\"/>",
+                  "<config key=\"max_timestep\" value=\"0\"/>",
+                  "config key 'max_timestep': must be in (0, 1] s"},
+        BadConfig{"<worldbody>",
+                  "<worldbody><body name=\"second\" pos=\"5 0 0\"><freejoint/>"
+                  "<plugin instance=\"slocum_hydro\"/><geom size=\"0.1\" mass=\"1\"/></body>",
+                  "one plugin instance is attached to two bodies"},
         BadConfig{"key=\"water_density\" value=\"1000\"", "key=\"water_density\" value=\"0\"",
                   "config key 'water_density': must be a water density"},
         BadConfig{"key=\"M_A\" value=\"5 60 70\"", "key=\"M_A\" value=\"5 60\"",
@@ -84,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"key=\"M_A\" value=\"5 60 70\"", "key=\"M_A\" value=\"5 -60 70\"",
                   "config key 'M_A': added masses cannot be negative"},
         BadConfig{"key=\"N_vdot\" value=\"2.57\"", "key=\"N_vdot\" value=\"50\"",
-                  "not positive semi-definite"},
+                  "config key 'N_vdot': coupling too large: the added-mass matrix"},
         BadConfig{"key=\"K_q\" value=\"-60\"", "key=\"K_q\" value=\"60\"",
                   "config key 'K_q': must be <= 0"},
         BadConfig{"key=\"K_D\" value=\"45\"", "key=\"K_D\" value=\"-45\"",
@@ -100,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"<body name=\"added_mass\" gravcomp=\"1\">", "<body name=\"added_mass\">",
                   "must have gravcomp=\"1\""},
         BadConfig{"<inertial pos=\"0 0 0\" mass=\"37.5\"", "<inertial pos=\"0 0 0\" mass=\"3\"",
-                  "added mass M_A too large for lagged feedback"},
+                  "config key 'M_A': the heave added mass is too large for lagged feedback"},
         BadConfig{"<inertial pos=\"0 0 0\" mass=\"37.5\"", "<inertial pos=\"0.1 0 0\" mass=\"37.5\"",
                   "must be at the centre of buoyancy"},
         BadConfig{"<config key=\"K_D0\" value=\"2\"/>",
@@ -222,15 +247,41 @@ TEST_F(PluginTest, AdvanceStoresTheRealizedAccelerationForEveryIntegrator) {
   }
 }
 
-TEST_F(PluginTest, NonFiniteStateGivesNoNaNForce) {
+TEST_F(PluginTest, NonFiniteWaterForcesMarkTheStepAsDiverged) {
   sim::ModelPtr m = LoadSlocum();
   sim::DataPtr d(mj_makeData(m.get()));
-  d->qvel[0] = 1e200;  // overflows V^2
+  m->opt.wind[0] = NAN;  // as <option wind="nan 0 0"> would
   mj_forward(m.get(), d.get());
-  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::isfinite(d->qfrc_passive[i])) << i;
+  // no flying on without the water: the force is NaN, so MuJoCo's own check catches the step
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::isnan(d->qfrc_passive[i])) << i;
   std::vector<std::string> w = TakeWarnings();
   ASSERT_FALSE(w.empty());
   EXPECT_NE(w[0].find("non-finite"), std::string::npos) << w[0];
+  mj_step(m.get(), d.get());
+  EXPECT_GT(d->warning[mjWARN_BADQACC].number, 0);  // what every front end reports
+  TakeWarnings();
+}
+
+TEST_F(PluginTest, CopyDataReusesTheDestinationsInstance) {
+  // mj_copyData into a made mjData must not leak the instance that mj_makeData gave it
+  sim::ModelPtr m = LoadSlocum();
+  sim::DataPtr src(mj_makeData(m.get()));
+  sim::DataPtr dst(mj_makeData(m.get()));
+  for (int i = 0; i < 5; ++i) mj_step(m.get(), src.get());
+  const uintptr_t instance = dst->plugin_data[0];
+  ASSERT_NE(instance, 0u);
+  mj_copyData(dst.get(), m.get(), src.get());
+  EXPECT_EQ(dst->plugin_data[0], instance);      // the same object, updated in place
+  EXPECT_NE(dst->plugin_data[0], src->plugin_data[0]);
+  // and the copy flies on exactly as the original
+  mj_step(m.get(), src.get());
+  mj_step(m.get(), dst.get());
+  for (int i = 0; i < m->nq; ++i) EXPECT_EQ(dst->qpos[i], src->qpos[i]) << i;
+  // a copy into a fresh mjData gets its own instance
+  mjData* fresh = mj_copyData(nullptr, m.get(), src.get());
+  EXPECT_NE(fresh->plugin_data[0], 0u);
+  EXPECT_NE(fresh->plugin_data[0], src->plugin_data[0]);
+  mj_deleteData(fresh);
 }
 
 TEST_F(PluginTest, ResetClearsTheLaggedAcceleration) {

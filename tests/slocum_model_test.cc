@@ -21,7 +21,7 @@ class SlocumTest : public MujocoTest {
  protected:
   void SetUp() override {
     MujocoTest::SetUp();
-    m_ = LoadSlocum();
+    m_ = LoadSlocumWithoutCrushDepth();  // its steady glides pass 300 m
     ASSERT_TRUE(m_);
     d_.reset(mj_makeData(m_.get()));
     std::string error;

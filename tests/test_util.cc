@@ -92,4 +92,14 @@ sim::ModelPtr LoadSlocum() {
   return m;
 }
 
+sim::ModelPtr LoadSlocumWithoutCrushDepth() {
+  std::string error;
+  const std::string xml = ReadFile(SourcePath("models/slocum_paper/slocum_paper.xml"));
+  const std::string key = "<config key=\"crush_depth\" value=\"300\"/>";
+  EXPECT_NE(xml.find(key), std::string::npos);
+  sim::ModelPtr m = LoadXmlString(ReplaceOnce(xml, key, ""), &error);
+  EXPECT_TRUE(m) << error;
+  return m;
+}
+
 }  // namespace glider::testing

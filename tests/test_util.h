@@ -42,6 +42,8 @@ double FullLagRadius(const mjModel* m, mjData* d, const sim::GliderModel& g,
 
 // the paper's Slocum, loaded (fails the test if it does not load)
 sim::ModelPtr LoadSlocum();
+// the same without its crush depth, for long steady glides that pass 300 m
+sim::ModelPtr LoadSlocumWithoutCrushDepth();
 
 }  // namespace glider::testing
 

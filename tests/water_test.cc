@@ -79,6 +79,8 @@ class DepthTest : public MujocoTest {
                       "<config key=\"water_density\" value=\"1025\"/>" + extra);
     xml = ReplaceOnce(xml, "<config key=\"volume\" value=\"0.057\"/>",
                       "<config key=\"volume\" value=\"0.0556097561\"/>");  // neutral at 1025
+    // the physics at 1000 m, below the shallow Slocum's crush depth
+    xml = ReplaceOnce(xml, "<config key=\"crush_depth\" value=\"300\"/>", "");
     std::string error;
     sim::ModelPtr m = LoadXmlString(xml, &error);
     EXPECT_TRUE(m) << error;

@@ -4,7 +4,10 @@
      estimates. README.md next to this file gives every number's source. -->
 <mujoco model="seaglider">
   <compiler angle="radian" autolimits="true"/>
-  <size memory="32K"/>
+  <!-- MuJoCo's arena: a free-swimming glider needs under 1 KB; a hull rammed into the seabed with
+       every contact geom touching (14 contacts) took 52 KB (arena plus stack, measured):
+       256 KB is five times that, and far below MuJoCo's 13 MB default per copy of the data -->
+  <size memory="256K"/>
   <option timestep="0.01" integrator="implicitfast" gravity="0 0 -9.81"
           density="0" viscosity="0" wind="0 0 0"/>
 
@@ -25,6 +28,8 @@
         <config key="hd_b" value="1.0078e-2"/>
         <config key="hd_c" value="9.85e-6"/>
         <config key="hd_length" value="1.8"/>
+        <!-- 1.5 times the rated depth (the Seaglider is rated to 1000 m): README, "Crush depth" -->
+        <config key="crush_depth" value="1500"/>
         <config key="M_A" value="2.4 50 50"/>
         <config key="I_A" value="0.05 6.2 6.2"/>
         <config key="N_vdot" value="0"/>

@@ -2,7 +2,10 @@
      glider.hydro plugin. Every number and every deviation is cited in README.md next to this file. -->
 <mujoco model="seawing">
   <compiler angle="radian" autolimits="true"/>
-  <size memory="32K"/>
+  <!-- MuJoCo's arena: a free-swimming glider needs under 1 KB; a hull rammed into the seabed with
+       every contact geom touching (14 contacts) took 52 KB (arena plus stack, measured):
+       256 KB is five times that, and far below MuJoCo's 13 MB default per copy of the data -->
+  <size memory="256K"/>
   <!-- density and viscosity stay 0: the plugin models the water; wind is the ocean current -->
   <option timestep="0.01" integrator="implicitfast" gravity="0 0 -9.81"
           density="0" viscosity="0" wind="0 0 0"/>
@@ -16,6 +19,8 @@
         <config key="cb_site" value="cb"/>
         <config key="bladder_actuator" value="bladder"/>
         <config key="added_mass_body" value="added_mass"/>
+        <!-- 1.5 times the rated depth (assumed rated to 1000 m): README, "Crush depth" -->
+        <config key="crush_depth" value="1500"/>
         <config key="M_A" value="1.48 49.58 65.92"/>
         <config key="I_A" value="0.53 7.88 10.18"/>
         <config key="N_vdot" value="2.57"/>

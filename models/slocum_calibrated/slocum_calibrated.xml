@@ -3,9 +3,10 @@
      Every number is cited in README.md next to this file. -->
 <mujoco model="slocum_calibrated">
   <compiler angle="radian" autolimits="true"/>
-  <!-- a free-swimming glider needs under 1 KB of MuJoCo's arena (measured); 32 KB leaves room for
-       contacts and keeps memory per glider small (MuJoCo's default is 13 MB) -->
-  <size memory="32K"/>
+  <!-- MuJoCo's arena: a free-swimming glider needs under 1 KB; a hull rammed into the seabed with
+       every contact geom touching (14 contacts) took 52 KB (arena plus stack, measured):
+       256 KB is five times that, and far below MuJoCo's 13 MB default per copy of the data -->
+  <size memory="256K"/>
   <!-- density and viscosity stay 0: the plugin models the water; wind is the ocean current -->
   <option timestep="0.01" integrator="implicitfast" gravity="0 0 -9.81"
           density="0" viscosity="0" wind="0 0 0"/>
@@ -27,6 +28,8 @@
         <config key="rudder_area" value="0.015"/>
         <config key="rudder_lift_slope" value="2.09"/>
         <config key="rudder_position" value="-0.72 0 -0.13"/>
+        <!-- 1.5 times the rated depth (comet is a Slocum shallow glider, rated to 200 m): README, "Crush depth" -->
+        <config key="crush_depth" value="300"/>
         <config key="M_A" value="5 60 70"/>
         <config key="I_A" value="0.4 0.5 0.7"/>
         <config key="N_vdot" value="2.57"/>

@@ -8,7 +8,10 @@
      is pos="-0.0753 0 -0.0032". Diagonal inertias and added masses are the same in both frames. -->
 <mujoco model="glider_template">  <!-- EDIT: the glider's name -->
   <compiler angle="radian" autolimits="true"/>
-  <size memory="32K"/>
+  <!-- MuJoCo's arena: a free-swimming glider needs under 1 KB; a hull rammed into the seabed with
+       every contact geom touching (14 contacts) took 52 KB (arena plus stack, measured):
+       256 KB is five times that, and far below MuJoCo's 13 MB default per copy of the data -->
+  <size memory="256K"/>
   <!-- density and viscosity stay 0 (the plugin is the water); wind is the ocean current (ENU) -->
   <option timestep="0.01" integrator="implicitfast" gravity="0 0 -9.81"
           density="0" viscosity="0" wind="0 0 0"/>

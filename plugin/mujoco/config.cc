@@ -12,6 +12,9 @@ namespace {
 
 using ::glider::physics::Mat6;
 
+// beyond this no glider quantity is physical in SI units, and squares of it stay finite
+constexpr double kMaxMagnitude = 1e9;
+
 // keys whose value is one number
 struct ScalarKey {
   const char* name;
@@ -57,6 +60,11 @@ const std::vector<ConfigKey>& HydroConfigKeys() {
       {"hull_compressibility", "1/Pa", "relative hull volume lost per pascal of pressure", false},
       {"hull_length", "m", "length of the hull cylinder used for immersion at the surface", false},
       {"hull_radius", "m", "radius of that cylinder", false},
+      {"max_timestep", "s", "largest timestep at which this glider's flights stay accurate "
+                            "(measured; front ends refuse larger ones, the plugin warns; "
+                            "default 1)", false},
+      {"crush_depth", "m", "depth at which the pressure hull fails: deeper, a flight fails and "
+                           "the plugin warns (default 11000, the deepest ocean)", false},
       {"surface_geom", "name", "world geom whose height is the sea surface (default "
                                 "'sea_surface'); without it the water has no surface", false},
       {"rudder_joint", "name", "hinge whose angle is the rudder deflection (optional)", false},
@@ -102,6 +110,10 @@ bool ParseNumbers(const std::string& text, int n, double* out, std::string* why)
     }
     if (!std::isfinite(v) || errno == ERANGE) {
       *why = "value '" + text + "' is not a finite number";
+      return false;
+    }
+    if (std::fabs(v) > kMaxMagnitude) {
+      *why = "value '" + text + "' is out of range: no glider quantity exceeds 1e9 in SI units";
       return false;
     }
     out[i] = v;
@@ -160,7 +172,10 @@ std::optional<HydroConfig> HydroConfig::FromModel(const mjModel* m, int instance
     if (!(c.seaglider.length > 0)) return fail("hd_length", "must be positive");
   }
   if (!numbers("volume", 1, &c.volume, true, &why)) return fail("volume", why);
-  if (!(c.volume > 0)) return fail("volume", "must be positive (m^3), got " + get("volume"));
+  if (!(c.volume > 0 && c.volume <= 10)) {
+    return fail("volume", "must be in (0, 10] m^3 (gliders displace tens of litres), got " +
+                              get("volume"));
+  }
   if (!numbers("water_density", 1, &c.density, false, &why)) return fail("water_density", why);
   if (!(c.density >= 500 && c.density <= 2000)) {
     return fail("water_density", "must be a water density in 500..2000 kg/m^3, got " +
@@ -172,11 +187,18 @@ std::optional<HydroConfig> HydroConfig::FromModel(const mjModel* m, int instance
   if (!numbers("Z_qdot", 1, &c.added.Z_qdot, true, &why)) return fail("Z_qdot", why);
   if ((c.added.M_A.array() < 0).any()) return fail("M_A", "added masses cannot be negative");
   if ((c.added.I_A.array() < 0).any()) return fail("I_A", "added inertias cannot be negative");
-  // the fluid's kinetic energy is never negative: M_A must be positive semi-definite
+  // the fluid's kinetic energy is never negative: M_A must be positive semi-definite. Its only
+  // couplings are sway-yaw (Z_qdot) and heave-pitch (N_vdot), so each 2x2 block decides alone
+  // and the message can name the key at fault
   const Mat6 M_A = ::glider::physics::AddedMassMatrix(c.added);
-  if (Eigen::SelfAdjointEigenSolver<Mat6>(M_A).eigenvalues().minCoeff() < -1e-12) {
-    return fail("N_vdot", "couplings too large: the added-mass matrix [[M_A, C_A], [C_A^T, I_A]] "
-                          "is not positive semi-definite");
+  const struct { const char* key; int a, b; } couplings[] = {{"Z_qdot", 1, 5}, {"N_vdot", 2, 4}};
+  for (const auto& k : couplings) {
+    const double tol = 1e-12 * (1 + M_A(k.a, k.a) * M_A(k.b, k.b));
+    if (M_A(k.a, k.b) * M_A(k.a, k.b) > M_A(k.a, k.a) * M_A(k.b, k.b) + tol) {
+      return fail(k.key, "coupling too large: the added-mass matrix [[M_A, C_A], [C_A^T, I_A]] "
+                         "is not positive semi-definite (needs coupling^2 <= added mass * "
+                         "added inertia of the two axes it couples)");
+    }
   }
   if (c.zhang.K_D0 < 0) return fail("K_D0", "drag cannot be negative");
   if (c.zhang.K_D < 0) return fail("K_D", "drag cannot decrease with incidence (must be >= 0)");
@@ -237,10 +259,22 @@ std::optional<HydroConfig> HydroConfig::FromModel(const mjModel* m, int instance
   if (has_length) {
     if (!numbers("hull_length", 1, &c.shape.length, true, &why)) return fail("hull_length", why);
     if (!numbers("hull_radius", 1, &c.shape.radius, true, &why)) return fail("hull_radius", why);
-    if (!(c.shape.length > 0)) return fail("hull_length", "must be positive");
-    if (!(c.shape.radius > 0)) return fail("hull_radius", "must be positive");
+    if (!(c.shape.length > 0 && c.shape.length <= 100)) {
+      return fail("hull_length", "must be in (0, 100] m");
+    }
+    if (!(c.shape.radius > 0 && c.shape.radius <= 10)) {
+      return fail("hull_radius", "must be in (0, 10] m");
+    }
   }
   if (!get("surface_geom").empty()) c.surface_geom = get("surface_geom");
+  if (!numbers("max_timestep", 1, &c.max_timestep, false, &why)) return fail("max_timestep", why);
+  if (!(c.max_timestep > 0 && c.max_timestep <= 1)) {
+    return fail("max_timestep", "must be in (0, 1] s, got " + get("max_timestep"));
+  }
+  if (!numbers("crush_depth", 1, &c.crush_depth, false, &why)) return fail("crush_depth", why);
+  if (!(c.crush_depth > 0 && c.crush_depth <= kDeepestOcean)) {
+    return fail("crush_depth", "must be in (0, 11000] m, got " + get("crush_depth"));
+  }
 
   c.rudder_joint = get("rudder_joint");
   if (!c.rudder_joint.empty()) {
@@ -251,7 +285,9 @@ std::optional<HydroConfig> HydroConfig::FromModel(const mjModel* m, int instance
     if (!numbers("rudder_position", 3, c.rudder.position.data(), true, &why)) {
       return fail("rudder_position", why);
     }
-    if (!(c.rudder.area > 0)) return fail("rudder_area", "must be positive");
+    if (!(c.rudder.area > 0 && c.rudder.area <= 10)) {
+      return fail("rudder_area", "must be in (0, 10] m^2");
+    }
     if (!(c.rudder.lift_slope > 0 && c.rudder.lift_slope < 2 * M_PI + 1e-9)) {
       return fail("rudder_lift_slope", "must be in (0, 2 pi] per rad (thin-airfoil limit)");
     }

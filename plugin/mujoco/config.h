@@ -17,6 +17,9 @@
 
 namespace mujoco::plugin::glider {
 
+// the deepest ocean (Challenger Deep, about 10,935 m), rounded up: no glider goes deeper, m
+constexpr double kDeepestOcean = 11000;
+
 // one documented config key: its name, unit and meaning (README's table is made from these)
 struct ConfigKey {
   const char* name;
@@ -44,6 +47,8 @@ struct HydroConfig {
   double compressibility = 0;        // hull compressibility, 1/Pa
   ::glider::physics::HullShape shape;  // for immersion at the surface; length 0: always under
   std::string surface_geom = "sea_surface";  // world geom whose height is the sea surface
+  double max_timestep = 1;             // largest accurate timestep, s
+  double crush_depth = kDeepestOcean;  // deeper than this the hull implodes, m
   std::string rudder_joint;          // hinge whose angle is the rudder deflection; "": none
   ::glider::physics::Rudder rudder;  // its fin
 

@@ -1,6 +1,8 @@
 #include "plugin/mujoco/hydro_plugin.h"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "plugin/physics/hydrostatics.h"
@@ -61,6 +63,14 @@ std::unique_ptr<HydroPlugin> HydroPlugin::Create(const mjModel* m, int instance,
     return nullptr;
   }
   const char* body_name = m->names + m->name_bodyadr[p->body_];
+  for (int b = p->body_ + 1; b < m->nbody; ++b) {
+    if (m->body_plugin[b] == instance) {
+      *error = std::string("glider.hydro: one plugin instance is attached to two bodies ('") +
+               body_name + "' and '" + (m->names + m->name_bodyadr[b]) +
+               "'): give each hull its own <instance>";
+      return nullptr;
+    }
+  }
   const int jnt = m->body_jntadr[p->body_];
   if (m->body_jntnum[p->body_] < 1 || m->jnt_type[jnt] != mjJNT_FREE) {
     *error = std::string("glider.hydro: body '") + body_name + "' must have a free joint";
@@ -180,13 +190,27 @@ std::unique_ptr<HydroPlugin> HydroPlugin::Create(const mjModel* m, int instance,
   p->model_.M_residual = p->M_added_ - M_welded;
   p->lag_radius_ = ::glider::physics::LagSpectralRadius(M_seen, p->model_.M_residual);
   if (!(p->lag_radius_ < 0.85)) {
+    // name the axis whose lagged share is largest against the inertia MuJoCo sees
+    int worst = 0;
+    for (int i = 1; i < 6; ++i) {
+      if (std::fabs(p->model_.M_residual(i, i)) / M_seen(i, i) >
+          std::fabs(p->model_.M_residual(worst, worst)) / M_seen(worst, worst)) {
+        worst = i;
+      }
+    }
+    const char* axes[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%.3g", p->lag_radius_);
-    *error = std::string("glider.hydro: added mass M_A too large for lagged feedback "
-                         "(spectral radius ") + buf + " >= 0.85): carry an isotropic share of "
-             "M_A on a welded, gravity-compensated body at the CB named by 'added_mass_body' "
-             "(about (min + max of diag M_A) / 2 is best)";
+    *error = std::string("glider.hydro: config key '") + (worst < 3 ? "M_A" : "I_A") +
+             "': the " + axes[worst] + " added " + (worst < 3 ? "mass" : "inertia") +
+             " is too large for lagged feedback (spectral radius " + buf + " >= 0.85): carry "
+             "an isotropic share of M_A on a welded, gravity-compensated body at the CB named "
+             "by 'added_mass_body' (about (min + max of diag M_A) / 2 is best)";
     return nullptr;
+  }
+  if (m->opt.timestep > config->max_timestep) {
+    mju_warning("glider.hydro: timestep %g s is larger than this glider's max_timestep %g s: "
+                "its flight will not be accurate", m->opt.timestep, config->max_timestep);
   }
   if (m->opt.density != 0 || m->opt.viscosity != 0) {
     mju_warning("glider.hydro: opt.density or opt.viscosity is non-zero: MuJoCo's own fluid "
@@ -288,14 +312,23 @@ void HydroPlugin::ComputePassive(const mjModel* m, mjData* d, int instance) {
   const Mat3 R_WB = MatFrom(d->xmat + 9 * body_);
   const Vec3 lever = k.p_WS - VecFrom(d->xpos + 3 * body_);
   const Vec3 t_B = R_WB.transpose() * (t_W + lever.cross(f_W));
+  mjtNum* qfrc = d->qfrc_passive + dof_;
   if (!f_W.allFinite() || !t_B.allFinite()) {
+    // never fly on without the water: a NaN force makes MuJoCo's own check flag the step as
+    // diverged (mjWARN_BADQACC), which every front end reports
     if (!warned_nonfinite_) {
-      mju_warning("glider.hydro: non-finite hull state (time %g): water forces skipped", d->time);
+      mju_warning("glider.hydro: non-finite water forces at time %g (state, current opt.wind "
+                  "or a coefficient out of range): the step is marked as diverged", d->time);
       warned_nonfinite_ = true;
     }
+    for (int i = 0; i < 6; ++i) qfrc[i] = std::numeric_limits<mjtNum>::quiet_NaN();
     return;
   }
-  mjtNum* qfrc = d->qfrc_passive + dof_;
+  if (h.depth > config_.crush_depth && !warned_depth_) {
+    mju_warning("glider.hydro: at time %g the hull is at %.1f m, deeper than its crush depth "
+                "%g m (config key crush_depth)", d->time, h.depth, config_.crush_depth);
+    warned_depth_ = true;
+  }
   for (int i = 0; i < 3; ++i) {
     qfrc[i] += f_W[i];
     qfrc[3 + i] += t_B[i];

@@ -96,6 +96,7 @@ class HydroPlugin {
   double surface_z_ = 0;     // its height, m (0 without one: depth is then -z)
   double lag_radius_ = 0;
   bool warned_nonfinite_ = false;
+  bool warned_depth_ = false;
 };
 
 }  // namespace mujoco::plugin::glider

@@ -50,7 +50,15 @@ void HydroPlugin::RegisterPlugin() {
     d->plugin_data[instance] = 0;
   };
   plugin.copy = +[](mjData* dest, const mjModel*, const mjData* src, int instance) {
-    dest->plugin_data[instance] = reinterpret_cast<uintptr_t>(new HydroPlugin(*Get(src, instance)));
+    // MuJoCo hands dest back with its own instance (made by its init): reuse it, or every
+    // mj_copyData would leak one
+    const HydroPlugin* from = Get(src, instance);
+    if (!from) return;
+    if (HydroPlugin* to = Get(dest, instance)) {
+      if (to != from) *to = *from;
+    } else {
+      dest->plugin_data[instance] = reinterpret_cast<uintptr_t>(new HydroPlugin(*from));
+    }
   };
   plugin.reset = +[](const mjModel*, mjtNum* state, void* data, int) {
     reinterpret_cast<HydroPlugin*>(data)->Reset(state);

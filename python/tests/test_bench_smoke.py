@@ -32,7 +32,7 @@ def test_benchmarks_produce_a_report(tmp_path):
     # parallel runs reproduce the serial ones exactly, in C++ and through mujoco.rollout
     assert all(s["same_results"] for s in m["monte_carlo"]["scaling"])
     assert all(s["same_results"] and s["all_finite"] for s in r["scaling"])
-    assert m["memory"]["arena_bytes"] == 32 * 1024
+    assert m["memory"]["arena_bytes"] == 256 * 1024
 
     io = subprocess.run([f"{BIN}/glider-io-bench", "0.5"], capture_output=True, text=True,
                         check=True)
