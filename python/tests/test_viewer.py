@@ -11,8 +11,10 @@ import pytest
 
 import glidersim
 
-VIEWER = glidersim.repo_path("build", "bin", "glider-viewer")
-RUNNER = glidersim.repo_path("build", "bin", "glider-run")
+# GLIDER_BIN_DIR runs the tests against another build directory's binaries (default build/bin)
+BIN_DIR = os.environ.get("GLIDER_BIN_DIR", glidersim.repo_path("build", "bin"))
+VIEWER = os.path.join(BIN_DIR, "glider-viewer")
+RUNNER = os.path.join(BIN_DIR, "glider-run")
 SLOCUM = glidersim.repo_path("models", "slocum_paper", "slocum_paper.xml")
 CYCLE = glidersim.repo_path("missions", "paper_cycle.csv")
 needs_display = pytest.mark.skipif(not os.environ.get("DISPLAY"),

@@ -11,7 +11,9 @@ import pytest
 
 import glidersim
 
-VIEWER = glidersim.repo_path("build", "bin", "glider-viewer")
+# GLIDER_BIN_DIR runs the tests against another build directory's binaries (default build/bin)
+BIN_DIR = os.environ.get("GLIDER_BIN_DIR", glidersim.repo_path("build", "bin"))
+VIEWER = os.path.join(BIN_DIR, "glider-viewer")
 SLOCUM = glidersim.repo_path("models", "slocum_paper", "slocum_paper.xml")
 SEAFLOOR = glidersim.repo_path("models", "scenes", "slocum_paper_seafloor_flat.xml")
 needs_display = pytest.mark.skipif(not os.environ.get("DISPLAY"),
