@@ -10,6 +10,7 @@
 
 #include "sim/flight.h"
 #include "sim/glider_model.h"
+#include "sim/mujoco_guard.h"
 #include "sim/run.h"
 #include "sim/schedule.h"
 
@@ -143,6 +144,7 @@ int ParseArgs(int argc, char** argv, Args* a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  glider::sim::InstallMujocoMessages("glider-run");
   Args args;
   if (const int rc = ParseArgs(argc, argv, &args); rc >= 0) return rc;
 
@@ -157,7 +159,13 @@ int main(int argc, char** argv) {
   glider::sim::DataPtr d(mj_makeData(m.get()));
   std::unique_ptr<glider::sim::Flight> flight =
       glider::sim::Flight::Create(m.get(), d.get(), schedule, args.flight, &error);
-  if (!flight) return UsageError((error.find(':') == std::string::npos ? args.model + ": " : "") + error);
+  if (!flight) {
+    if (glider::sim::IsSimulationFailure(error)) {
+      std::fprintf(stderr, "glider-run: %s: %s\n", args.model.c_str(), error.c_str());
+      return 1;
+    }
+    return UsageError((error.find(':') == std::string::npos ? args.model + ": " : "") + error);
+  }
 
   const double duration = args.duration.value_or(schedule ? flight->schedule_end() : 600);
   glider::sim::ProgressFn progress = nullptr;
@@ -168,7 +176,10 @@ int main(int argc, char** argv) {
   }
   const glider::sim::RunResult r =
       glider::sim::RunToCsv(*flight, duration, args.log_interval, args.out, progress);
-  if (r.status == 2) return UsageError(r.message);
+  if (r.status == 3 && !args.duration) {
+    return UsageError(r.message + " (the duration is the schedule's last t: give --duration)");
+  }
+  if (r.status >= 2) return UsageError(r.message);
   if (r.status != 0) std::fprintf(stderr, "glider-run: %s: %s\n", args.model.c_str(), r.message.c_str());
   return r.status;
 }

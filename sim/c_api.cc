@@ -28,6 +28,10 @@ glider_flight* glider_flight_create(mjModel* m, mjData* d, const char* schedule_
                                     const glider_flight_options* o, char* error,
                                     int error_size) {
   std::string message;
+  if (!m || !d) {
+    CopyError("no model or no data", error, error_size);
+    return nullptr;
+  }
   std::optional<glider::sim::Schedule> schedule;
   if (schedule_path && *schedule_path) {
     schedule = glider::sim::Schedule::Load(schedule_path, &message);
@@ -57,9 +61,16 @@ glider_flight* glider_flight_create(mjModel* m, mjData* d, const char* schedule_
 
 void glider_flight_free(glider_flight* f) { delete f; }
 
-void glider_flight_reset(glider_flight* f) { f->flight->Reset(); }
+int glider_flight_reset(glider_flight* f, char* error, int error_size) {
+  if (!f) return 0;
+  std::string message;
+  if (f->flight->Reset(&message)) return 1;
+  CopyError(message, error, error_size);
+  return 0;
+}
 
 int glider_flight_step(glider_flight* f, char* error, int error_size) {
+  if (!f) return 0;
   std::string message;
   if (f->flight->Step(&message)) return 1;
   CopyError(message, error, error_size);
@@ -67,20 +78,37 @@ int glider_flight_step(glider_flight* f, char* error, int error_size) {
 }
 
 int glider_flight_state(const glider_flight* f, double* out, int n) {
+  if (!f || !out) return 0;
   const std::vector<double> row = glider::sim::RunRow(f->flight->State());
   const int count = static_cast<int>(row.size());
   for (int i = 0; i < count && i < n; ++i) out[i] = row[i];
   return count;
 }
 
-double glider_flight_schedule_end(const glider_flight* f) { return f->flight->schedule_end(); }
+double glider_flight_schedule_end(const glider_flight* f) {
+  return f ? f->flight->schedule_end() : 0;
+}
 
 int glider_flight_run_csv(glider_flight* f, double duration, double log_interval,
                           const char* out_path, char* error, int error_size) {
+  if (!f) return 3;
   const glider::sim::RunResult r =
       glider::sim::RunToCsv(*f->flight, duration, log_interval, out_path ? out_path : "-");
   if (r.status) CopyError(r.message, error, error_size);
   return r.status;
+}
+
+int glider_plan_run(double duration, double dt, double log_interval, long* steps,
+                    long* log_every, char* error, int error_size) {
+  glider::sim::RunPlan plan;
+  std::string message;
+  if (!glider::sim::PlanRun(duration, dt, log_interval, &plan, &message)) {
+    CopyError(message, error, error_size);
+    return 0;
+  }
+  if (steps) *steps = plan.steps;
+  if (log_every) *log_every = plan.log_every;
+  return 1;
 }
 
 int glider_run_ncolumns(void) { return static_cast<int>(glider::sim::RunColumns().size()); }

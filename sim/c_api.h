@@ -29,17 +29,23 @@ glider_flight* glider_flight_create(mjModel* m, mjData* d, const char* schedule_
                                     const glider_flight_options* options, char* error,
                                     int error_size);
 void glider_flight_free(glider_flight* f);
-/* back to the initial conditions */
-void glider_flight_reset(glider_flight* f);
-/* one step; 1 on success, 0 if the state diverged (message in error) */
+/* back to the initial conditions; 1 on success, 0 with MuJoCo's message in error */
+int glider_flight_reset(glider_flight* f, char* error, int error_size);
+/* one step; 1 on success, 0 if the flight failed (MuJoCo error, divergence, crush depth; the
+   message in error); a failed flight fails every step until reset */
 int glider_flight_step(glider_flight* f, char* error, int error_size);
 /* the run-CSV row of the current state into out (n >= glider_run_ncolumns()) */
 int glider_flight_state(const glider_flight* f, double* out, int n);
 /* last time of the schedule, s (0 without one) */
 double glider_flight_schedule_end(const glider_flight* f);
-/* a whole run to a CSV file, as glider-run does; 0 done, 1 failed, 2 output error */
+/* a whole run to a CSV file, as glider-run does; 0 done, 1 failed, 2 output error,
+   3 bad duration or log interval */
 int glider_flight_run_csv(glider_flight* f, double duration, double log_interval,
                           const char* out_path, char* error, int error_size);
+/* the steps of a run of `duration` s at timestep dt with a row every log_interval s; 1 on
+   success, 0 (message in error) when a number is not positive and finite or the run too long */
+int glider_plan_run(double duration, double dt, double log_interval, long* steps,
+                    long* log_every, char* error, int error_size);
 /* the run-CSV columns */
 int glider_run_ncolumns(void);
 const char* glider_run_column(int i);

@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kRad = M_PI / 180;
 constexpr double kMaxSpeed = 50;  // m/s: beyond this a glider state has diverged
+constexpr double kStartPenetration = 0.05;  // m: a deeper overlap at the start is an error
 constexpr double kMaxCurrent = 10;  // m/s: the fastest tidal races run at about 5 m/s
 
 std::string Where(const Schedule& s, const Schedule::Entry& e) {
@@ -37,9 +38,34 @@ std::unique_ptr<Flight> Flight::Create(mjModel* m, mjData* d, std::optional<Sche
     gains.umax = m->actuator_ctrlrange[2 * f->glider_.mass_x + 1];
   }
   f->pitch_ = PitchController(gains);
-  if (!f->Reset(error)) return nullptr;
+  if (!f->Reset(error)) {
+    *error = std::string(kSimulationFailed) + " at t = 0 s: " + *error;
+    return nullptr;
+  }
   if (!f->CheckRanges(error)) return nullptr;
+  if (!f->CheckClearStart(error)) return nullptr;
   return f;
+}
+
+bool Flight::CheckClearStart(std::string* error) const {
+  // a start inside the seabed (say a --depth0 below it) would be thrown out of it at tens of m/s
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    if (c.dist > -kStartPenetration) continue;
+    const int g = m_->body_rootid[m_->geom_bodyid[c.geom[0]]] == glider_.hull ? 0 : 1;
+    if (m_->body_rootid[m_->geom_bodyid[c.geom[g]]] != glider_.hull) continue;
+    auto name = [&](int geom) {
+      const char* n = m_->names + m_->name_geomadr[geom];
+      return *n ? std::string("'") + n + "'" : "#" + std::to_string(geom);
+    };
+    char buf[300];
+    std::snprintf(buf, sizeof(buf), "the glider starts %.2f m inside geom %s (its geom %s): "
+                  "start it clear of it (a smaller --depth0, say)", -c.dist,
+                  name(c.geom[1 - g]).c_str(), name(c.geom[g]).c_str());
+    *error = buf;
+    return false;
+  }
+  return true;
 }
 
 bool Flight::CheckOptions(const mjModel* m, const GliderModel& g, const FlightOptions& o,
@@ -245,7 +271,7 @@ bool Flight::Step(std::string* error) {
   std::snprintf(where, sizeof(where), "at t = %.3f s (timestep %g s)", t, m_->opt.timestep);
   std::string mujoco_error;
   if (!GuardedStep(m_, d_, &mujoco_error)) {
-    failed_ = "the simulation failed " + std::string(where) + ": " + mujoco_error;
+    failed_ = std::string(kSimulationFailed) + " " + where + ": " + mujoco_error;
     if (mujoco_error.find("out of memory") != std::string::npos) {
       failed_ += " (the model's <size memory> is too small for this flight)";
     }
@@ -262,16 +288,17 @@ bool Flight::Step(std::string* error) {
     ok = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < kMaxSpeed;
   }
   if (!ok) {
-    failed_ = "the simulation diverged " + std::string(where) + ": non-finite or runaway state";
+    failed_ = std::string(kSimulationFailed) + " " + where + ": the state diverged (non-finite "
+              "or runaway)";
     *error = failed_;
     return false;
   }
   const double depth = -d_->qpos[m_->jnt_qposadr[m_->body_jntadr[glider_.hull]] + 2];
   if (depth > glider_.crush_depth) {
     char buf[200];
-    std::snprintf(buf, sizeof(buf), "the glider passed its crush depth of %g m at t = %.3f s "
+    std::snprintf(buf, sizeof(buf), "%s at t = %.3f s: the glider passed its crush depth of %g m "
                   "(depth %.1f m, plugin config crush_depth): the hull would implode there",
-                  glider_.crush_depth, d_->time, depth);
+                  kSimulationFailed, d_->time, glider_.crush_depth, depth);
     failed_ = buf;
     *error = failed_;
     return false;

@@ -28,6 +28,14 @@ struct FlightOptions {
                                       // benchmarks that measure that limit switch it off)
 };
 
+// the start of every message of a flight that failed in the simulation (rather than on its
+// input): MuJoCo's errors, divergence, the crush depth
+constexpr const char* kSimulationFailed = "the simulation failed";
+inline bool IsSimulationFailure(const std::string& message) {
+  return message.compare(0, std::char_traits<char>::length(kSimulationFailed),
+                         kSimulationFailed) == 0;
+}
+
 class Flight {
  public:
   // checks the schedule against the model (columns it can fly, values in range); null and a
@@ -59,6 +67,7 @@ class Flight {
   static bool CheckOptions(const mjModel* m, const GliderModel& g, const FlightOptions& o,
                            std::string* error);
   bool CheckRanges(std::string* error) const;
+  bool CheckClearStart(std::string* error) const;  // no deep overlap with the scene at t = 0
   double LocalDensity() const;              // water density at the CB (plugin sensor), kg/m^3
   double NetBuoyancyAtZeroBladder() const;  // from the sensors of the last forward pass, kg
   void ApplySchedule();

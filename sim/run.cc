@@ -1,23 +1,57 @@
 #include "sim/run.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/run_log.h"
 
 namespace glider::sim {
 
+bool PlanRun(double duration, double dt, double log_interval, RunPlan* plan, std::string* error) {
+  char buf[300];
+  if (!(std::isfinite(duration) && duration > 0)) {
+    std::snprintf(buf, sizeof(buf), "duration %g s must be a positive number", duration);
+    *error = buf;
+    return false;
+  }
+  if (!(std::isfinite(log_interval) && log_interval > 0)) {
+    std::snprintf(buf, sizeof(buf), "log interval %g s must be a positive number", log_interval);
+    *error = buf;
+    return false;
+  }
+  const double steps = std::round(duration / dt);
+  if (!(steps <= kMaxRunSteps)) {
+    std::snprintf(buf, sizeof(buf), "duration %g s at timestep %g s is %.3g steps: at most %.0e "
+                  "in one run (shorten the duration or lengthen the timestep)", duration, dt,
+                  steps, kMaxRunSteps);
+    *error = buf;
+    return false;
+  }
+  plan->steps = std::max(1L, static_cast<long>(steps));
+  // a log interval past the end logs the first and the last row only
+  const double every = std::round(log_interval / dt);
+  plan->log_every = every >= plan->steps ? plan->steps : std::max(1L, static_cast<long>(every));
+  return true;
+}
+
 RunResult RunToCsv(Flight& flight, double duration, double log_interval, const std::string& out,
                    const ProgressFn& progress) {
   RunResult r;
+  RunPlan plan;
+  const double dt = flight.timestep();
+  if (!PlanRun(duration, dt, log_interval, &plan, &r.message)) {
+    r.status = 3;
+    return r;
+  }
   RunLog log;
   if (!log.Open(out, &r.message)) {
     r.status = 2;
     return r;
   }
-  const double dt = flight.timestep();
-  const long steps = std::lround(duration / dt);
-  const long log_every = std::max(1L, std::lround(log_interval / dt));
+  const long steps = plan.steps;
+  const long log_every = plan.log_every;
   const double t0 = flight.State().t;
   auto wall = std::chrono::steady_clock::now();
   log.Write(flight.State());

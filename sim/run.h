@@ -12,9 +12,21 @@ namespace glider::sim {
 
 // how a run ended
 struct RunResult {
-  int status = 0;       // 0 done, 1 the simulation failed, 2 the output could not be written
+  int status = 0;       // 0 done, 1 the simulation failed, 2 the output could not be written,
+                        // 3 the duration or log interval makes no sense (nothing was written)
   std::string message;  // what went wrong, naming the simulated time or the file
 };
+
+// the steps of a run: how many, and every how many a row is logged
+struct RunPlan {
+  long steps = 0;
+  long log_every = 1;
+};
+// the most steps one run may take: about 14 hours of computing at 5 us a step
+constexpr double kMaxRunSteps = 1e10;
+// plans `duration` s at timestep dt with a row every log_interval s; false with a message when
+// a number is not finite or positive, or the run would take more than kMaxRunSteps
+bool PlanRun(double duration, double dt, double log_interval, RunPlan* plan, std::string* error);
 
 // called now and then with (simulated time, duration)
 using ProgressFn = std::function<void(double t, double duration)>;

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 
 # shared fixtures: MuJoCo warnings become test failures, models load from files or strings
-add_library(glider_test_util STATIC test_util.cc)
+add_library(glider_test_util STATIC test_util.cc cli_util.cc)
 target_link_libraries(glider_test_util PUBLIC glider_sim glider_plugin_glue GTest::gtest)
 target_compile_definitions(glider_test_util PUBLIC GLIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(glider_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -25,9 +25,11 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/gliders/CMakeLists.txt")
 endif()
 
 glider_test(schedule_test)
-glider_test(runner_test)
-target_compile_definitions(runner_test PRIVATE GLIDER_RUN_BIN="$<TARGET_FILE:glider-run>")
-add_dependencies(runner_test glider-run)
+foreach(t runner_test runner_reliability_test)
+  glider_test(${t})
+  target_compile_definitions(${t} PRIVATE GLIDER_RUN_BIN="$<TARGET_FILE:glider-run>")
+  add_dependencies(${t} glider-run)
+endforeach()
 glider_test(flight_test glider_reference)
 glider_test(water_test)
 glider_test(scenes_test)

@@ -95,8 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "config key 'crush_depth': must be in (0, 11000] m"},
         BadConfig{"key=\"crush_depth\" value=\"300\"", "key=\"crush_depth\" value=\"2e4\"",
                   "config key 'crush_depth': must be in (0, 11000] m"},
-        BadConfig{"<config key=\"crush_depth\" value=\"300\"/>",
-                  "<config key=\"max_timestep\" value=\"0\"/>",
+        BadConfig{"key=\"max_timestep\" value=\"0.25\"", "key=\"max_timestep\" value=\"0\"",
                   "config key 'max_timestep': must be in (0, 1] s"},
         BadConfig{"<worldbody>",
                   "<worldbody><body name=\"second\" pos=\"5 0 0\"><freejoint/>"

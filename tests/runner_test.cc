@@ -1,7 +1,5 @@
 // glider-run from the outside: usage errors and exit codes, input errors that leave no output,
 // the output's columns and units, and a runtime failure reported with its time.
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,55 +9,18 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_util.h"
 #include "sim/run_log.h"
 #include "test_util.h"
 
 namespace glider::testing {
 namespace {
 
-struct Result {
-  int status;
-  std::string out, err;
-};
+using Result = CliResult;
 
-std::string TempDir() {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/glider_run_test_XXXXXX";
-    return std::string(mkdtemp(tmpl));
-  }();
-  return dir;
-}
-
-Result RunCli(const std::string& args) {
-  const std::string out = TempDir() + "/stdout", err = TempDir() + "/stderr";
-  const std::string cmd = std::string(GLIDER_RUN_BIN) + " " + args + " >" + out + " 2>" + err;
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadFile(out), ReadFile(err)};
-}
-
-bool Exists(const std::string& path) { return std::ifstream(path).good(); }
-
-std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+Result RunCli(const std::string& args) { return RunCommand(GLIDER_RUN_BIN, args); }
 
 const std::string kSlocum = SourcePath("models/slocum_paper/slocum_paper.xml");
-
-std::vector<std::vector<std::string>> ReadCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 TEST(Runner, HelpExplainsEveryFlag) {
   const Result r = RunCli("--help");
@@ -177,7 +138,8 @@ TEST(Runner, RuntimeFailureExitsOneWithTheTime) {
   const std::string out = TempDir() + "/failed.csv";
   const Result r = RunCli(model + " --schedule " + sched + " --out " + out + " --quiet");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("the simulation diverged at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the simulation failed at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the state diverged"), std::string::npos) << r.err;
   EXPECT_FALSE(Exists(out));              // no file that looks complete
   EXPECT_TRUE(Exists(out + ".partial"));  // but the rows flown are kept
 }

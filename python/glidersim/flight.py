@@ -31,7 +31,11 @@ def _library():
         lib.glider_flight_create.restype = vp
         lib.glider_flight_create.argtypes = [vp, vp, cp, ctypes.POINTER(_Options), cp, ip]
         lib.glider_flight_free.argtypes = [vp]
-        lib.glider_flight_reset.argtypes = [vp]
+        lib.glider_flight_reset.restype = ip
+        lib.glider_flight_reset.argtypes = [vp, cp, ip]
+        lib.glider_plan_run.restype = ip
+        lib.glider_plan_run.argtypes = [dp, dp, dp, ctypes.POINTER(ctypes.c_long),
+                                        ctypes.POINTER(ctypes.c_long), cp, ip]
         lib.glider_flight_step.restype = ip
         lib.glider_flight_step.argtypes = [vp, cp, ip]
         lib.glider_flight_state.restype = ip
@@ -54,7 +58,41 @@ def run_columns():
 
 
 class FlightError(RuntimeError):
-    """The simulation diverged; the message names the simulated time."""
+    """The flight failed in the simulation (a MuJoCo error, divergence, the crush depth); the
+    message names the simulated time. The flight stays failed until reset()."""
+
+
+# sizes an mjData must share with the model it is used with
+_SIZES = ("nq", "nv", "nu", "na", "nbody", "njnt", "nmocap", "nsensordata", "nplugin",
+          "npluginstate", "nuserdata")
+
+
+def _check_pair(model, data):
+    if not isinstance(model, mujoco.MjModel) or not isinstance(data, mujoco.MjData):
+        raise TypeError("Flight needs a mujoco.MjModel and a mujoco.MjData, got "
+                        f"{type(model).__name__} and {type(data).__name__}")
+    owner = getattr(data, "model", None)
+    if owner is not None and owner._address == model._address:
+        return
+    # a data made from another model may still fit (a copy of it): the sizes must agree
+    for name in _SIZES:
+        a, b = getattr(model, name), getattr(owner, name) if owner is not None else None
+        if owner is None or a != b:
+            raise ValueError(f"the MjData was not made for this model ({name}: model {a}, "
+                             f"data's model {b}): use mujoco.MjData(model)")
+    if data.narena != model.narena:
+        raise ValueError("the MjData was not made for this model (arena size differs): "
+                         "use mujoco.MjData(model)")
+
+
+def _finite(name, value):
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    if not np.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {x}")
+    return x
 
 
 class Flight:
@@ -67,58 +105,89 @@ class Flight:
 
     def __init__(self, model, data, schedule=None, dt=None, current=None, depth0=None,
                  heading=None):
+        self._f = None
         self._lib = _library()
+        _check_pair(model, data)
         self.model, self.data = model, data
         o = _Options()
         if dt is not None:
-            o.has_dt, o.dt = 1, float(dt)
+            o.has_dt, o.dt = 1, _finite("dt", dt)
         if current is not None:
+            try:
+                vc, a, b = current
+            except (TypeError, ValueError):
+                raise ValueError("current must be (V_c m/s, alpha_c deg, beta_c deg), got "
+                                 f"{current!r}") from None
             o.has_current = 1
-            o.current_mps, o.current_alpha_deg, o.current_beta_deg = map(float, current)
+            o.current_mps = _finite("current intensity", vc)
+            o.current_alpha_deg = _finite("current alpha_c", a)
+            o.current_beta_deg = _finite("current beta_c", b)
         if depth0 is not None:
-            o.has_depth0, o.depth0 = 1, float(depth0)
+            o.has_depth0, o.depth0 = 1, _finite("depth0", depth0)
         if heading is not None:
-            o.has_heading, o.heading_deg = 1, float(heading)
+            o.has_heading, o.heading_deg = 1, _finite("heading", heading)
         err = ctypes.create_string_buffer(1024)
         path = os.fspath(schedule).encode() if schedule is not None else None
         self._f = self._lib.glider_flight_create(model._address, data._address, path,
                                                  ctypes.byref(o), err, len(err))
         if not self._f:
-            raise ValueError(err.value.decode())
+            message = err.value.decode()
+            if message.startswith("the simulation failed"):
+                raise FlightError(message)
+            raise ValueError(message)
         self.columns = run_columns()
         self._row = (ctypes.c_double * len(self.columns))()
 
-    def __del__(self):
+    def close(self):
+        """Frees the flight (the model and data stay the caller's); later calls raise."""
         if getattr(self, "_f", None):
             self._lib.glider_flight_free(self._f)
-            self._f = None
+        self._f = None
+
+    def __del__(self):
+        self.close()
+
+    def _handle(self):
+        if not getattr(self, "_f", None):
+            raise RuntimeError("this Flight was closed (or never made): make a new one")
+        return self._f
 
     @property
     def schedule_end(self):
         """Last time of the schedule, s (0 without one)."""
-        return self._lib.glider_flight_schedule_end(self._f)
+        return self._lib.glider_flight_schedule_end(self._handle())
 
     def reset(self):
         """Back to the initial conditions."""
-        self._lib.glider_flight_reset(self._f)
+        err = ctypes.create_string_buffer(1024)
+        if not self._lib.glider_flight_reset(self._handle(), err, len(err)):
+            raise FlightError(err.value.decode())
 
     def step(self):
         """Applies the schedule at data.time and advances one step."""
-        err = ctypes.create_string_buffer(512)
-        if not self._lib.glider_flight_step(self._f, err, len(err)):
+        err = ctypes.create_string_buffer(1024)
+        if not self._lib.glider_flight_step(self._handle(), err, len(err)):
             raise FlightError(err.value.decode())
 
     def state(self):
         """The current state as a dict of the run CSV's columns."""
-        self._lib.glider_flight_state(self._f, self._row, len(self._row))
+        self._lib.glider_flight_state(self._handle(), self._row, len(self._row))
         return dict(zip(self.columns, self._row))
+
+    def _plan(self, duration, log_interval):
+        steps, every = ctypes.c_long(), ctypes.c_long()
+        err = ctypes.create_string_buffer(512)
+        if not self._lib.glider_plan_run(_finite("duration", duration), self.model.opt.timestep,
+                                         _finite("log_interval", log_interval),
+                                         ctypes.byref(steps), ctypes.byref(every), err, len(err)):
+            raise ValueError(err.value.decode())
+        return steps.value, every.value
 
     def run(self, duration=None, log_interval=1.0):
         """Flies `duration` s (default: to the schedule's end) and returns the logged rows as a
         numpy structured array: a row at the start, every log_interval and at the end."""
         duration = self.schedule_end if duration is None else duration
-        steps = int(round(duration / self.model.opt.timestep))
-        every = max(1, int(round(log_interval / self.model.opt.timestep)))
+        steps, every = self._plan(duration, log_interval)
         rows = [tuple(self.state().values())]
         for i in range(1, steps + 1):
             self.step()
@@ -130,9 +199,12 @@ class Flight:
         """A whole run written to a CSV file exactly as glider-run writes it."""
         duration = self.schedule_end if duration is None else duration
         err = ctypes.create_string_buffer(1024)
-        status = self._lib.glider_flight_run_csv(self._f, duration, log_interval,
+        status = self._lib.glider_flight_run_csv(self._handle(), _finite("duration", duration),
+                                                 _finite("log_interval", log_interval),
                                                  os.fspath(path).encode(), err, len(err))
         if status == 1:
             raise FlightError(err.value.decode())
+        if status == 3:
+            raise ValueError(err.value.decode())
         if status:
             raise OSError(err.value.decode())
