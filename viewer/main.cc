@@ -133,7 +133,10 @@ int Run(int argc, char** argv) {
     Session& s = *app->session;
     if (app->reset) {
       app->reset = false;
-      s.Reset();
+      if (!s.Reset(&error)) {
+        app->ui.values().run = 0;
+        app->error_box = error;
+      }
       CurrentToPanel();
       app->ui_stale = true;
     }

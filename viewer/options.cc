@@ -20,7 +20,8 @@ flying:
 input devices:
   --device NAME             keyboard (default), gamepad, spacemouse, falcon, falcon-emulator;
                             the keyboard always works and takes over if a device is lost
-  --mapping FILE            axis mapping (haptics/README.md; default: the device's own)
+  --mapping FILE            axis mapping of the device, or of the keyboard without one
+                            (haptics/README.md; default: the device's own)
   --firmware FILE           the Falcon's firmware image (yours: it is not shipped)
   --grip-script FILE.csv    falcon-emulator: grip positions over time (t,x,y,z in metres)
   --emulator-unplug-ms MS   falcon-emulator: unplug it MS after opening (the keyboard takes

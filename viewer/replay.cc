@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "plugin/physics/frames.h"
+#include "sim/mujoco_guard.h"
 #include "sim/run_log.h"
 
 namespace glider::viewer {
@@ -101,8 +102,8 @@ sim::GliderState Interpolate(const std::vector<sim::GliderState>& rows, double t
   return o;
 }
 
-void PoseFromState(const mjModel* m, mjData* d, const sim::GliderModel& g,
-                   const sim::GliderState& s) {
+bool PoseFromState(const mjModel* m, mjData* d, const sim::GliderModel& g,
+                   const sim::GliderState& s, std::string* error) {
   // R_EB from the paper's angles, then MuJoCo's FLU-in-ENU: R_WB = P R_EB T (both self-inverse)
   const physics::Mat3 R_EB =
       physics::RotationEB(s.roll_deg * kRad, s.pitch_deg * kRad, s.heading_deg * kRad);
@@ -119,7 +120,8 @@ void PoseFromState(const mjModel* m, mjData* d, const sim::GliderModel& g,
   if (g.mass_hinge_qpos >= 0) d->qpos[g.mass_hinge_qpos] = s.gamma_deg * kRad;
   if (g.rudder_qpos >= 0) d->qpos[g.rudder_qpos] = s.rudder_deg * kRad;
   mju_zero(d->qvel, m->nv);
-  mj_fwdPosition(m, d);  // kinematics and the subtree centres the tracking cameras follow
+  // kinematics and the subtree centres the tracking cameras follow
+  return sim::GuardedCall(mj_fwdPosition, m, d, error);
 }
 
 }  // namespace glider::viewer

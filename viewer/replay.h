@@ -21,9 +21,10 @@ std::optional<std::vector<sim::GliderState>> LoadRunCsv(const std::string& path,
 sim::GliderState Interpolate(const std::vector<sim::GliderState>& rows, double t);
 
 // sets the hull pose, mass position, roll and rudder of glider g in d from a state, and runs the
-// position stage (velocities stay zero: the state itself is what the viewer shows)
-void PoseFromState(const mjModel* m, mjData* d, const sim::GliderModel& g,
-                   const sim::GliderState& s);
+// position stage (velocities stay zero: the state itself is what the viewer shows); false with
+// MuJoCo's message if the position stage failed (a scene's arena too small for its contacts)
+bool PoseFromState(const mjModel* m, mjData* d, const sim::GliderModel& g,
+                   const sim::GliderState& s, std::string* error);
 
 }  // namespace glider::viewer
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/mujoco_guard.h"
 #include "viewer/options.h"
 #include "viewer/replay.h"
 
@@ -22,9 +23,9 @@ std::unique_ptr<Session> Session::Create(const std::string& model_path,
     return nullptr;
   }
   s->g_ = *g;
-  s->d_.reset(mj_makeData(s->m_.get()));
+  s->d_.reset(sim::GuardedMakeData(s->m_.get(), error));
   if (!s->d_) {
-    *error = model_path + ": cannot allocate mjData";
+    *error = model_path + ": cannot allocate mjData: " + *error;
     return nullptr;
   }
   if (!options.replay_path.empty()) {
@@ -90,20 +91,13 @@ bool Session::Advance(int steps, std::string* error) {
   }
   if (!replay_.empty()) {
     d_->time += steps * m_->opt.timestep;
-    PoseFromState(m_.get(), d_.get(), g_, Interpolate(replay_, d_->time));
+    if (!PoseFromState(m_.get(), d_.get(), g_, Interpolate(replay_, d_->time), error)) {
+      return Fail("the replay failed at t = " + std::to_string(d_->time) + " s: " + *error,
+                  error);
+    }
   } else {
     for (int k = 0; k < steps; ++k) {
-      if (!flight_->Step(error)) {
-        // nothing of the failed step is recorded: what is on screen is the flight up to it
-        failure_ = *error;
-        if (log_open_) {
-          log_open_ = false;
-          failure_ += "\n(the log up to then is in " + log_.KeepPartial() + ")";
-        }
-        failure_ += "\nReset (R) or Restart to fly again";
-        *error = failure_;
-        return false;
-      }
+      if (!flight_->Step(error)) return Fail(*error, error);
       if (log_open_ && ++steps_done_ % log_every_ == 0) log_.Write(flight_->State());
     }
   }
@@ -111,15 +105,28 @@ bool Session::Advance(int steps, std::string* error) {
   return true;
 }
 
-void Session::Reset() {
+bool Session::Fail(const std::string& why, std::string* error) {
+  // nothing of the failed step is recorded: what is on screen is the flight up to it
+  failure_ = why;
+  if (log_open_) {
+    log_open_ = false;
+    failure_ += "\n(the log up to then is in " + log_.KeepPartial() + ")";
+  }
+  failure_ += "\nReset (R) or Restart to fly again";
+  *error = failure_;
+  return false;
+}
+
+bool Session::Reset(std::string* error) {
   failure_.clear();
-  flight_->Reset();
-  if (!replay_.empty()) d_->time = 0;
   marks_ = NavigationMarks(marks_.spacing());
   history_.Clear();
   std::string ignored;
   CloseLog(&ignored);  // the log holds one flight from its start: it ends at a reset
+  if (!flight_->Reset(error)) return Fail("the reset failed: " + *error, error);
+  if (!replay_.empty()) d_->time = 0;
   Record();
+  return true;
 }
 
 }  // namespace glider::viewer

@@ -46,8 +46,9 @@ class Session {
   bool Advance(int steps, std::string* error);
   // why the flight failed ("" while it flies)
   const std::string& failure() const { return failure_; }
-  // back to the initial conditions; the track, marks and plots start again
-  void Reset();
+  // back to the initial conditions; the track, marks and plots start again; false with a
+  // message (the session then failed) if MuJoCo failed at the initial state
+  bool Reset(std::string* error);
   // after Advance: the pilot's state now, recorded in the track, marks and plots
   const sim::GliderState& state() const { return state_; }
   // ends the log (committing what was flown); false with a message if it cannot be written
@@ -67,6 +68,8 @@ class Session {
  private:
   Session() : marks_(25) {}
   void Record();
+  // the flight failed: keeps why (with where the log's rows are), false
+  bool Fail(const std::string& why, std::string* error);
 
   std::string path_;
   sim::ModelPtr m_;
