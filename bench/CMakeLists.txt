@@ -14,6 +14,14 @@ add_executable(glider-mission-bench mission_bench.cc)
 target_link_libraries(glider-mission-bench PRIVATE glider_bench_models glider_reference
                       Threads::Threads)
 
+# 30-day missions in every scene at each model's max_timestep: memory, NaN and failure checks
+add_executable(glider-soak-bench soak_bench.cc)
+target_link_libraries(glider-soak-bench PRIVATE glider_bench_models)
+
+# why an open-loop yo timetable drifts: phases, timesteps, K_M0 off, the reference integration
+add_executable(glider-drift-bench drift_bench.cc)
+target_link_libraries(glider-drift-bench PRIVATE glider_bench_models glider_reference)
+
 # the Falcon driver's I/O loop against the emulated Falcon
 if(TARGET haptics_falcon)
   add_executable(glider-io-bench io_bench.cc)

@@ -33,6 +33,16 @@ std::string RepoPath(const std::string& relative) {
   return std::string(GLIDER_SOURCE_DIR) + "/" + relative;
 }
 
+sim::ModelPtr LoadRepoModel(const std::string& relative) {
+  std::string error;
+  sim::ModelPtr m = sim::LoadModel(RepoPath(relative), &error);
+  if (!m) {
+    std::fprintf(stderr, "bench: %s\n", error.c_str());
+    std::exit(2);
+  }
+  return m;
+}
+
 sim::ModelPtr LoadSlocumVariant(Water water) {
   std::string error;
   if (!sim::LoadGliderPlugin(&error)) {

@@ -22,6 +22,10 @@ sim::ModelPtr LoadSlocumVariant(Water water);
 // path of a file in the repository
 std::string RepoPath(const std::string& relative);
 
+// a model of the repository (path relative to its root), plugin loaded; exits with a message if
+// it does not load
+sim::ModelPtr LoadRepoModel(const std::string& relative);
+
 }  // namespace glider::bench
 
 #endif  // GLIDER_BENCH_BENCH_MODELS_H_

@@ -58,76 +58,167 @@ sim::Schedule YoMission(double days) {
 }
 
 struct Track {
-  std::vector<sim::GliderState> states;  // one per logged second
+  std::vector<sim::GliderState> states;  // one per logged interval
   bool ok = true;
+  std::string error;
   double wall = 0;
 };
 
-// flies a schedule with the pitch autopilot, logging once per `log` seconds
-Track Fly(const sim::Schedule& schedule, double dt, double duration, double log) {
+// flies a schedule with the pitch autopilot, logging once per `log` seconds. The benchmarks
+// measure the accuracy limit itself, so the model's max_timestep is not enforced here.
+Track Fly(mjModel* m, const sim::Schedule& schedule, double dt, double duration, double log) {
   Track tr;
-  sim::ModelPtr m = LoadSlocumVariant(Water::kPlugin);
-  sim::DataPtr d(mj_makeData(m.get()));
+  sim::DataPtr d(mj_makeData(m));
   sim::FlightOptions options;
   options.dt = dt;
   options.heading_deg = 0;
-  std::string error;
-  auto f = sim::Flight::Create(m.get(), d.get(), schedule, options, &error);
+  options.enforce_max_timestep = false;
+  auto f = sim::Flight::Create(m, d.get(), schedule, options, &tr.error);
+  if (!f) {
+    std::fprintf(stderr, "bench: %s\n", tr.error.c_str());
+    std::exit(2);
+  }
   const long steps = std::lround(duration / dt), every = std::max(1L, std::lround(log / dt));
   const auto start = Clock::now();
   tr.states.push_back(f->State());
   for (long i = 1; i <= steps && tr.ok; ++i) {
-    tr.ok = f->Step(&error);
+    tr.ok = f->Step(&tr.error);
     if (i % every == 0) tr.states.push_back(f->State());
   }
   tr.wall = Seconds(start);
   return tr;
 }
 
-// accuracy of the paper's cycle and of the steady dive at each timestep
-std::string AccuracyCurve(double* best_dt) {
-  const sim::Schedule cycle = PaperCycle();
-  const Track fine = Fly(cycle, 0.001, 600, 1);
-  const sim::Schedule hold = ParseOrDie("t,pitch_deg,mb_kg\n0,0,0\n100,-35,0.27\n500,-35,0.27\n");
+Track Fly(const sim::Schedule& schedule, double dt, double duration, double log) {
+  static sim::ModelPtr m = LoadSlocumVariant(Water::kPlugin);
+  return Fly(m.get(), schedule, dt, duration, log);
+}
+
+// a glider of models/ and a cycle it can fly within its own actuator ranges: the paper's cycle
+// (level, dive, climb, level) at its own pitch and m_b set points, its times stretched by
+// `scale` where the drives need longer (the Seaglider's pump moves 1.35 cc/s)
+struct GliderCycle {
+  const char* name;  // models/<name>/<name>.xml
+  double pitch_deg;  // dive pitch; the climb flies +pitch_deg
+  double mb_kg;      // dive m_b; the climb flies -mb_kg
+  double scale;      // 1: the paper's 600 s
+};
+
+constexpr GliderCycle kGliders[] = {
+    {"slocum_paper", 35, 0.27, 1},        // the paper's cycle itself
+    {"slocum_calibrated", 25, 0.23, 1},   // the sea data's pitch; pump +-0.239 kg at 1025
+    {"seaglider", 20, 0.15, 2.5},         // the basestation law's published 150 g, 20 deg
+    {"seawing", 35, 0.25, 1}};            // Zhang's spiral pitch; bladder +-0.3 kg
+
+std::string ModelPath(const GliderCycle& g) {
+  return std::string("models/") + g.name + "/" + g.name + ".xml";
+}
+
+std::string Row(double t, double pitch, double mb) {
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "%g,%g,%g\n", t, pitch, mb);
+  return buf;
+}
+
+sim::Schedule Cycle(const GliderCycle& g) {
+  const double k = g.scale, p = g.pitch_deg, b = g.mb_kg;
+  return ParseOrDie("t,pitch_deg,mb_kg\n" + Row(0, 0, 0) + Row(50 * k, 0, 0) + Row(150 * k, -p, b) +
+                    Row(250 * k, -p, b) + Row(350 * k, p, -b) + Row(450 * k, p, -b) +
+                    Row(550 * k, 0, 0) + Row(600 * k, 0, 0));
+}
+
+// the dive held: a transition, then 400 s (times the scale) at the dive set points
+sim::Schedule Hold(const GliderCycle& g) {
+  return ParseOrDie("t,pitch_deg,mb_kg\n" + Row(0, 0, 0) + Row(100 * g.scale, -g.pitch_deg, g.mb_kg) +
+                    Row(500 * g.scale, -g.pitch_deg, g.mb_kg));
+}
+
+// speed, alpha and glide angle of a steady glide against the same glide flown at a fine step
+double SteadyError(const sim::GliderState& s, const sim::GliderState& f) {
+  return std::max({std::fabs(s.speed / f.speed - 1), std::fabs(s.alpha_deg / f.alpha_deg - 1),
+                   std::fabs((s.pitch_deg - s.alpha_deg) / (f.pitch_deg - f.alpha_deg) - 1)});
+}
+
+constexpr double kTimesteps[] = {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.275, 0.3,
+                                 0.4,   0.5,  0.6,  0.75, 1.0};
+
+// accuracy of one glider's cycle and steady dive at each timestep, against 1 ms runs of the same
+// model (for the paper's Slocum the steady glide is also checked against the analytic balance)
+std::string AccuracyCurve(const GliderCycle& g, double* best_dt) {
+  sim::ModelPtr m = LoadRepoModel(ModelPath(g));
+  const sim::Schedule cycle = Cycle(g), hold = Hold(g);
+  const double cycle_s = 600 * g.scale, hold_s = 500 * g.scale;
+  const Track fine = Fly(m.get(), cycle, 0.001, cycle_s, 1);
+  const Track fine_hold = Fly(m.get(), hold, 0.001, hold_s, hold_s);
+  if (!fine.ok || !fine_hold.ok) {
+    std::fprintf(stderr, "bench: %s: the 1 ms reference run failed: %s%s\n", g.name,
+                 fine.error.c_str(), fine_hold.error.c_str());
+    std::exit(1);
+  }
+  const sim::GliderState& steady = fine_hold.states.back();
+  double path = 0, max_depth = 0;
+  for (size_t i = 1; i < fine.states.size(); ++i) {
+    const auto &a = fine.states[i], &b = fine.states[i - 1];
+    path += std::hypot(std::hypot(a.north - b.north, a.east - b.east), a.depth - b.depth);
+    max_depth = std::max(max_depth, a.depth);
+  }
+  const bool analytic = std::string(g.name) == "slocum_paper";
   const reference::Params p;
   std::ostringstream out;
-  out << "[";
+  char buf[600];
+  std::snprintf(buf, sizeof(buf),
+                "{\"model\": \"%s\", \"pitch_deg\": %g, \"mb_kg\": %g, \"cycle_s\": %g, "
+                "\"path_m\": %.1f, \"max_depth_m\": %.2f, \"steady_speed_mps\": %.4f, "
+                "\"steady_alpha_deg\": %.4f, \"rows\": [",
+                g.name, g.pitch_deg, g.mb_kg, cycle_s, path, max_depth, steady.speed,
+                steady.alpha_deg);
+  out << buf;
   *best_dt = 0;
-  bool first = true;
-  for (double dt : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.275, 0.3, 0.4, 0.5}) {
-    const Track t = Fly(cycle, dt, 600, 1);
-    double path = 0, pos = 0, speed = 0;
+  bool all_passed = true;
+  for (double dt : kTimesteps) {
+    const Track t = Fly(m.get(), cycle, dt, cycle_s, 1);
+    double pos = 0, speed = 0, depth = 0;
     for (size_t i = 1; t.ok && i < t.states.size() && i < fine.states.size(); ++i) {
       const auto& a = t.states[i];
       const auto& b = fine.states[i];
-      path += std::hypot(b.north - fine.states[i - 1].north, b.depth - fine.states[i - 1].depth);
       pos = std::max(pos, std::hypot(std::hypot(a.north - b.north, a.east - b.east), a.depth - b.depth));
       speed = std::max(speed, std::fabs(a.speed - b.speed));
+      depth = std::max(depth, a.depth);
     }
     double glide = 1;
-    const Track h = Fly(hold, dt, 500, 500);
+    const Track h = Fly(m.get(), hold, dt, hold_s, hold_s);
     if (t.ok && h.ok) {
       const auto& s = h.states.back();
-      const reference::SteadyGlide e = reference::steady_glide(p, s.pitch_deg * kDeg, s.mb_kg);
-      glide = std::max({std::fabs(s.speed / e.V - 1), std::fabs(s.alpha_deg * kDeg / e.alpha - 1),
-                        std::fabs((s.pitch_deg - s.alpha_deg) * kDeg / e.xi - 1)});
+      glide = SteadyError(s, steady);
+      if (analytic) {
+        const reference::SteadyGlide e = reference::steady_glide(p, s.pitch_deg * kDeg, s.mb_kg);
+        glide = std::max({glide, std::fabs(s.speed / e.V - 1), std::fabs(s.alpha_deg * kDeg / e.alpha - 1),
+                          std::fabs((s.pitch_deg - s.alpha_deg) * kDeg / e.xi - 1)});
+      }
     }
-    const bool stable = t.ok && h.ok && std::isfinite(pos);
-    const double pos_rel = stable ? pos / path : 1, speed_rel = stable ? speed / 0.88 : 1;
-    // the criterion: the steady glide within 0.5 % of the analytic balance, and the cycle's
-    // track within 0.5 % of its length (a coarse step can settle on another branch in the ramps)
-    if (stable && glide < 0.005 && pos_rel < 0.005) *best_dt = dt;
-    char buf[300];
+    const bool stable = t.ok && h.ok && std::isfinite(pos) && std::isfinite(glide);
+    const double pos_rel = stable ? pos / path : 1, speed_rel = stable ? speed / steady.speed : 1;
+    // the criterion: the steady glide within 0.5 % of the fine step's (and of the analytic
+    // balance where there is one), and the cycle's track within 0.5 % of its length (a coarse
+    // step can settle on another branch in the ramps); the limit is the largest timestep up to
+    // which every timestep passes
+    const bool passed = stable && glide < 0.005 && pos_rel < 0.005;
+    all_passed = all_passed && passed;
+    if (all_passed) *best_dt = dt;
     std::snprintf(buf, sizeof(buf),
-                  "%s{\"dt\": %g, \"stable\": %s, \"steady_glide_rel_error\": %.3e, "
+                  "%s{\"dt\": %g, \"stable\": %s, \"passed\": %s, \"steady_glide_rel_error\": %.3e, "
                   "\"cycle_position_error_m\": %.4f, \"cycle_position_rel_error\": %.3e, "
-                  "\"cycle_speed_rel_error\": %.3e}",
-                  first ? "" : ", ", dt, stable ? "true" : "false", glide, stable ? pos : -1,
-                  pos_rel, speed_rel);
+                  "\"cycle_speed_rel_error\": %.3e, \"max_depth_m\": %.2f}",
+                  dt == kTimesteps[0] ? "" : ", ", dt, stable ? "true" : "false",
+                  passed ? "true" : "false", glide, stable ? pos : -1, pos_rel, speed_rel,
+                  stable ? depth : -1);
     out << buf;
-    first = false;
   }
-  out << "]";
+  std::string error;
+  const std::optional<sim::GliderModel> gm = sim::GliderModel::Find(m.get(), &error);
+  std::snprintf(buf, sizeof(buf), "], \"best_dt\": %g, \"max_timestep\": %g}", *best_dt,
+                gm ? gm->max_timestep : 0);
+  out << buf;
   return out.str();
 }
 
@@ -223,9 +314,20 @@ int main(int argc, char** argv) {
   mju_user_warning = [](const char*) {};
   const int runs = argc > 1 ? std::atoi(argv[1]) : 1000;
   const double mission_days = argc > 2 ? std::atof(argv[2]) : 30;
+  // the accuracy limit of every glider; the paper's Slocum's sets the timestep of the runs below
   double best_dt = 0;
-  const std::string curve = AccuracyCurve(&best_dt);
+  std::string curve = "[";
+  for (const GliderCycle& g : kGliders) {
+    double dt = 0;
+    curve += (curve.size() > 1 ? ",\n  " : "") + AccuracyCurve(g, &dt);
+    if (std::string(g.name) == "slocum_paper") best_dt = dt;
+  }
+  curve += "]";
   if (best_dt <= 0) best_dt = 0.01;
+  if (argc > 3 && std::string(argv[3]) == "--accuracy-only") {
+    std::printf("{\"accuracy\": %s,\n \"best_dt\": %g}\n", curve.c_str(), best_dt);
+    return 0;
+  }
 
   double cycle_wall = 0;
   const double cycle_rtf = RealTimeFactor(PaperCycle(), best_dt, 600, &cycle_wall);

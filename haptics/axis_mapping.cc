@@ -36,11 +36,18 @@ std::string Join(const std::vector<std::string>& names) {
   return out.empty() ? "none" : out;
 }
 
+// the shortest of 15, 16 or 17 significant digits that reads back as exactly v (FormatMapping's
+// text must parse to the same mapping: 0.9999999999999999 at 15 digits is "1", out of range)
 std::string Number(double v) {
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
-  return s.str();
+  std::string text;
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    text = s.str();
+    if (std::strtod(text.c_str(), nullptr) == v) break;
+  }
+  return text;
 }
 
 // the main text of the defaults: one source of truth, shared with the files in mappings/

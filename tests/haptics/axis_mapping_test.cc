@@ -327,5 +327,27 @@ TEST(AxisMapping, FormatParsesBack) {
   }
 }
 
+// found by fuzz/axis_mapping_fuzzer: 15 digits printed dead_zone 0.9999999999999999 as "1",
+// which the parser rejects; every number must print back to itself exactly
+TEST(AxisMapping, FormatKeepsEveryDigit) {
+  const AxisMapping m = MustParse(
+      "axis x mass_x position range=-0.30000000000000004,0.7 dead_zone=0.9999999999999999\n"
+      "axis y bladder rate rate=0.12345678901234567 dead_zone=0\n"
+      "feedback spring=1.0000000000000002 max=3.9999999999999996\n");
+  const std::string text = FormatMapping(m);
+  std::string error;
+  const auto back = AxisMapping::Parse(text, "formatted.map", &error);
+  ASSERT_TRUE(back.has_value()) << error << "\n" << text;
+  ASSERT_EQ(back->bindings().size(), 2u);
+  EXPECT_EQ(back->bindings()[0].dead_zone, 0.9999999999999999);
+  EXPECT_EQ(back->bindings()[0].lo, -0.30000000000000004);
+  EXPECT_EQ(back->bindings()[1].rate, 0.12345678901234567);
+  EXPECT_EQ(back->feedback.spring_n, 1.0000000000000002);
+  EXPECT_EQ(back->feedback.max_force_n, 3.9999999999999996);
+  EXPECT_EQ(FormatMapping(*back), text);
+  // the short form where it is exact
+  EXPECT_NE(text.find("range=-0.30000000000000004,0.7 "), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace haptics
