@@ -8,12 +8,16 @@
 
 #include "plugin/physics/hull_immersion.h"
 #include "sim/flight.h"
+#include "sim/mujoco_guard.h"
 #include "test_util.h"
 
 namespace glider::testing {
 namespace {
 
 constexpr double kHullRadius = 0.107;  // the Slocum's capsule
+
+// the arena (and stack) every mjData of the model gets, bytes
+size_t d_narena(const mjModel* m) { return static_cast<size_t>(m->narena); }
 
 struct Scene {
   sim::ModelPtr m;
@@ -181,6 +185,40 @@ TEST(Surface, FlowForcesFadeWithTheSubmergedShare) {
   EXPECT_NEAR(half[0], 0.5 * deep[0], 1e-9);
   EXPECT_NEAR(half[1], 0.5 * deep[1], 1e-9);
   EXPECT_GT(std::fabs(deep[1]), 0.01);
+}
+
+TEST_F(MujocoTest, TheArenaHoldsEveryContactOfAHullRammedIntoTheSeabed) {
+  // the worst contact case: the hull pushed into the seabed at attitudes that put every contact
+  // geom (capsule, wings, fin) through it at once; 32 KB ran out at 14 contacts
+  for (const std::string scene : {"slocum_paper_seafloor_flat.xml",
+                                  "slocum_calibrated_seafloor_flat.xml",
+                                  "seaglider_seafloor_flat.xml", "slocum_paper_seafloor_slope.xml",
+                                  "seaglider_seafloor_slope.xml"}) {
+    std::string error;
+    sim::ModelPtr m = sim::LoadModel(SourcePath("models/scenes/" + scene), &error);
+    ASSERT_TRUE(m) << error;
+    int most = 0;
+    size_t peak = 0;
+    for (double roll : {0.0, 90.0, 180.0}) {
+      for (double depth : {30.3, 31.0}) {
+        sim::DataPtr d(mj_makeData(m.get()));
+        d->qpos[2] = -depth;  // the slope is 30 m down at the origin too
+        const double r = roll * M_PI / 360;
+        d->qpos[3] = std::cos(r);
+        d->qpos[4] = std::sin(r);
+        for (int i = 0; i < 20; ++i) {
+          ASSERT_TRUE(sim::GuardedStep(m.get(), d.get(), &error)) << scene << ": " << error;
+          most = std::max(most, d->ncon);
+        }
+        peak = std::max(peak, static_cast<size_t>(d->maxuse_arena + d->maxuse_stack));
+      }
+    }
+    TakeWarnings();  // thrown out of the seabed, it may well diverge: not the point here
+    EXPECT_GE(most, 10) << scene;  // every contact geom through the seabed
+    EXPECT_LT(peak, d_narena(m.get()) / 2) << scene << ": " << most << " contacts";
+    std::printf("%s: %d contacts, %zu of %zu arena bytes\n", scene.c_str(), most, peak,
+                d_narena(m.get()));
+  }
 }
 
 }  // namespace
