@@ -25,6 +25,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/gliders/CMakeLists.txt")
 endif()
 
 glider_test(schedule_test)
+glider_test(output_file_test)
 foreach(t runner_test runner_reliability_test)
   glider_test(${t})
   target_compile_definitions(${t} PRIVATE GLIDER_RUN_BIN="$<TARGET_FILE:glider-run>")
