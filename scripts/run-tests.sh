@@ -8,3 +8,4 @@ ctest --test-dir build --output-on-failure -j"$(nproc)"
 if [ -d python/tests ]; then
   xvfb-run -a -s "-screen 0 1280x1024x24" .venv/bin/python -m pytest -q python/tests
 fi
+bash scripts/run-fuzz.sh  # the fuzz stage: each libFuzzer target briefly on its seed corpus (fuzz/README.md)

@@ -7,7 +7,7 @@ cd "$root"
 
 MUJOCO_VERSION=3.12.0   # keep equal to GLIDER_MUJOCO_VERSION in CMakeLists.txt
 APT_PACKAGES=(build-essential cmake pkg-config libeigen3-dev libglfw3-dev libusb-1.0-0-dev
-  libgtest-dev libbenchmark-dev libspnav-dev xvfb xauth python3-venv)
+  libgtest-dev libbenchmark-dev libspnav-dev xvfb xauth python3-venv clang libclang-rt-14-dev)
 PY_PACKAGES=("mujoco==${MUJOCO_VERSION}" "numpy<3" "matplotlib>=3.7,<4" "pytest>=7,<9")
 
 missing=()
