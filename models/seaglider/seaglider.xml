@@ -28,6 +28,8 @@
         <config key="hd_b" value="1.0078e-2"/>
         <config key="hd_c" value="9.85e-6"/>
         <config key="hd_length" value="1.8"/>
+        <!-- the largest timestep that flies its cycle within 0.5 % (docs/benchmarks.md) -->
+        <config key="max_timestep" value="0.25"/>
         <!-- 1.5 times the rated depth (the Seaglider is rated to 1000 m): README, "Crush depth" -->
         <config key="crush_depth" value="1500"/>
         <config key="M_A" value="2.4 50 50"/>

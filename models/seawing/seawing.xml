@@ -19,6 +19,8 @@
         <config key="cb_site" value="cb"/>
         <config key="bladder_actuator" value="bladder"/>
         <config key="added_mass_body" value="added_mass"/>
+        <!-- the largest timestep that flies its cycle within 0.5 % (docs/benchmarks.md) -->
+        <config key="max_timestep" value="0.25"/>
         <!-- 1.5 times the rated depth (assumed rated to 1000 m): README, "Crush depth" -->
         <config key="crush_depth" value="1500"/>
         <config key="M_A" value="1.48 49.58 65.92"/>

@@ -28,6 +28,8 @@
         <config key="rudder_area" value="0.015"/>
         <config key="rudder_lift_slope" value="2.09"/>
         <config key="rudder_position" value="-0.72 0 -0.13"/>
+        <!-- the largest timestep that flies its cycle within 0.5 % (docs/benchmarks.md) -->
+        <config key="max_timestep" value="0.25"/>
         <!-- 1.5 times the rated depth (comet is a Slocum shallow glider, rated to 200 m): README, "Crush depth" -->
         <config key="crush_depth" value="300"/>
         <config key="M_A" value="5 60 70"/>
