@@ -42,10 +42,10 @@ for t in "${targets[@]}"; do
     -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 -artifact_prefix="$work/$t/" \
     "${extra[@]}" >"$work/$t/log" 2>&1 || rc=$?
   runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t/log" | tail -1)"
-  cov="$(grep -o 'cov: [0-9]*' "$work/$t/log" | tail -1)"
+  cov="$(grep -o 'cov: [0-9]*' "$work/$t/log" | tail -1 || true)"
   if [ "$rc" -ne 0 ] || grep -qE 'runtime error:|ERROR: (Address|Leak|UndefinedBehavior)Sanitizer|ERROR: libFuzzer' "$work/$t/log"; then
     echo "fuzz: $t FAILED (exit $rc, ${runs:-?} runs):"
-    grep -E 'ERROR|runtime error|FUZZ_CHECK|SUMMARY|Test unit written' "$work/$t/log" | head -20
+    grep -E 'ERROR|runtime error|FUZZ_CHECK|SUMMARY|Test unit written' "$work/$t/log" | head -20 || true
     mkdir -p "$findings"
     cp "$work/$t"/crash-* "$work/$t"/leak-* "$work/$t"/timeout-* "$work/$t"/oom-* "$findings/" 2>/dev/null || true
     cp "$work/$t/log" "$findings/$t.log"
