@@ -199,11 +199,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> rows;
   glider::sim::ModelPtr m = Slocum(true), flat = Slocum(false);
   std::vector<Sample> recorded, recorded_flat;
+  // the state is read once a second, as glider-run logs it; at dt 0.05 also after every step
+  // (the reference's inputs), which reads the sensors between steps
   for (double dt : {0.05, 0.1, 0.25}) {
-    std::vector<Sample> s = FlyMujoco(m.get(), dt, cycles, dt == 0.05 ? sample : 1);
-    rows.push_back(Json("MuJoCo (plugin, pitch autopilot)", dt, Split(s, dt == 0.05 ? sample : 1, cycles)));
-    if (dt == 0.05) recorded = std::move(s);
+    rows.push_back(Json("MuJoCo (plugin, pitch autopilot)", dt,
+                        Split(FlyMujoco(m.get(), dt, cycles, 1), 1, cycles)));
   }
+  recorded = FlyMujoco(m.get(), 0.05, cycles, sample);
+  rows.push_back(Json("MuJoCo, the state read after every step", 0.05, Split(recorded, sample, cycles)));
   recorded_flat = FlyMujoco(flat.get(), 0.05, cycles, sample);
   rows.push_back(Json("MuJoCo, K_M0 = 0", 0.05, Split(recorded_flat, sample, cycles)));
   for (double dt : {0.05, 0.01}) {

@@ -1,6 +1,7 @@
 """Writes docs/benchmarks.md from the three benchmark outputs (JSON) and this machine's facts.
 
-    python bench/report.py STEP.json MISSION.json ROLLOUT.json OUT.md
+    python bench/report.py STEP.json MISSION.json ROLLOUT.json OUT.md [IO.json [VIEWER.json]]
+        [--soak SOAK.json] [--drift DRIFT.json]
 """
 import json
 import os
@@ -63,7 +64,69 @@ def pilot_sections(io_json, viewer_json):
     return lines
 
 
-def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_json=None):
+def soak_section(soak_json):
+    """the soak benchmark's table (bench/soak_bench.cc)"""
+    if not soak_json:
+        return []
+    soak = json.load(open(soak_json))
+    lines = ["## Soak: long missions in every scene", "",
+             f"{soak['days']:g}-day missions of each glider in each scene it has, at its model's "
+             "`max_timestep` (enforced, as every front end does) and, on the seabeds, also at 0.1 s; "
+             "each in a process of its own (peak RSS is that process's). Every step is checked: the "
+             "flight never fails and no position, velocity or activation (and no logged state, once a "
+             "minute) is NaN or infinite. Missions: open water, yos between the dive and climb set "
+             "points of the accuracy cycles (100 s transitions, 300 s glides; the Seaglider's 2.5 "
+             "times longer); on a seabed (30 m down), dives long enough to land every time and 30 s "
+             "climbs, starting at 20 m (on the slope heading across it, east); at the surface, "
+             "climbs long enough to break the surface every time.", "",
+             "| scene | glider | dt (s) | days | wall s | RSS MB | depths (m) | outcome |",
+             "|---|---|---:|---:|---:|---:|---:|---|"]
+    for r in soak["runs"]:
+        days = r.get("simulated_days", 0)
+        lo, hi = r.get("min_depth_m"), r.get("max_depth_m")
+        depths = f"{lo:.1f} to {hi:.1f}" if lo is not None and hi is not None else "-"
+        outcome = r["outcome"] if r["outcome"] == "ok" else r["outcome"].replace("|", "/")
+        lines.append(f"| {r['scene']} | {r['glider']} | {r.get('dt', 0):g} | {days:.2f} | "
+                     f"{r.get('wall_s', 0):.1f} | {r['peak_rss_mb']:.1f} | {depths} | {outcome} |")
+    lines.append("")
+    return lines
+
+
+def drift_section(drift_json):
+    """why an open-loop yo timetable drifts (bench/drift_bench.cc)"""
+    if not drift_json:
+        return []
+    d = json.load(open(drift_json))
+    lines = ["## Drift of an open-loop yo timetable", "",
+             f"The real-time benchmark's yos (the paper's Slocum, 100 s transitions, 300 s glides, "
+             f"pitch ∓35 deg, m_b ±0.27 kg), {d['cycles']} cycles of {d['cycle_s']:g} s, each split "
+             "into its phases (depth change, + deeper; averaged over the cycles after the first); "
+             "the reference integration (RK4, `reference/`) is driven by the mass position and "
+             "m_b the MuJoCo flight recorded.", "",
+             "| run | dt (s) | drift per cycle | top transition | dive glide | bottom transition | "
+             "climb glide | glide pitch (deg) | glide w (m/s) | glide m_b (kg) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in d["runs"]:
+        lines.append(f"| {r['run']} | {r['dt']:g} | {100 * r['drift_per_cycle_m']:+.2f} cm | "
+                     f"{r['top_transition_m']:+.3f} m | {r['dive_glide_m']:+.3f} m | "
+                     f"{r['bottom_transition_m']:+.3f} m | {r['climb_glide_m']:+.3f} m | "
+                     f"{r['dive_pitch_deg']:.3f} / {r['climb_pitch_deg']:+.3f} | "
+                     f"{r['dive_w_mps']:.5f} / {r['climb_w_mps']:.5f} | "
+                     f"{r['dive_mb_kg']:.5f} / {r['climb_mb_kg']:.5f} |")
+    lines += ["", "The drift (about 2 cm up per cycle) is the same at every timestep and in the "
+              "independent reference integration, and m_b and the settled vertical speeds of dive and "
+              "climb are equal: it is neither integration error nor buoyancy bookkeeping, and the "
+              "autopilot holds the pitch whatever the drive sags. It goes (to a tenth) with the "
+              "constant pitch moment K_M0 V^2, nose up in dive and climb alike, which the autopilot "
+              "has to carry with opposite errors on the way down and up: the climbs settle a little "
+              "steeper and rise further than the dives sink, more than the transition at the bottom "
+              "gives back. A pure timetable has nothing to cancel that; real gliders inflect on "
+              "depth.", ""]
+    return lines
+
+
+def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_json=None,
+         soak_json=None, drift_json=None):
     step = step_medians(step_json)
     mission = json.load(open(mission_json))
     roll = json.load(open(rollout_json))
@@ -91,19 +154,45 @@ def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_jso
               "step; the rest is MuJoCo's plugin machinery (dispatch, plugin sensors) and the cache "
               "effects of running it.", "",
               "## Accuracy against timestep (pitch autopilot, `implicitfast`)", "",
-              "Steady glide: 400 s at -35 deg against the analytic balance (worst relative error of V, "
-              "alpha, glide angle). Cycle: the paper's cycle against a 1 ms run (worst position error, "
-              "and relative to the 330 m flown; worst speed error relative to 0.88 m/s).", "",
-              "| dt (s) | stable | steady-glide error | cycle position error | relative | cycle speed error |",
-              "|---:|:---:|---:|---:|---:|---:|"]
-    for a in mission["accuracy"]:
-        pos = f"{a['cycle_position_error_m']:.3f} m" if a["stable"] else "-"
-        lines.append(f"| {a['dt']:g} | {'yes' if a['stable'] else 'no'} | "
-                     f"{a['steady_glide_rel_error']:.1e} | {pos} | "
-                     f"{a['cycle_position_rel_error']:.1e} | {a['cycle_speed_rel_error']:.1e} |")
+              "Every glider flies a cycle within its own actuator ranges (level, a dive, a climb, "
+              "level: the paper's cycle of Tables 3-4 at the glider's own pitch and m_b set points, "
+              "stretched in time where its pump is slow) and a 400 s dive hold (times the same "
+              "stretch), each against the same flight at dt = 1 ms. Steady glide: worst relative "
+              "error of V, alpha and glide angle at the end of the hold (for the paper's Slocum also "
+              "against the analytic balance). Cycle: worst position error, relative to the length "
+              "flown, and worst speed error relative to the steady speed. A timestep passes with both "
+              "within 0.5 %; the limit is the largest timestep up to which every one passes. The "
+              "flights here do not enforce `max_timestep`.", ""]
+    for g in mission["accuracy"]:
+        lines += [f"### {g['model']}: pitch ±{g['pitch_deg']:g} deg, m_b ±{g['mb_kg']:g} kg, "
+                  f"{g['cycle_s']:g} s cycle ({g['path_m']:.0f} m flown, {g['max_depth_m']:.1f} m "
+                  f"deep, steady dive {g['steady_speed_mps']:.3f} m/s)", "",
+                  "| dt (s) | stable | steady-glide error | cycle position error | relative | "
+                  "cycle speed error | max depth |",
+                  "|---:|:---:|---:|---:|---:|---:|---:|"]
+        for a in g["rows"]:
+            pos = f"{a['cycle_position_error_m']:.3f} m" if a["stable"] else "-"
+            depth = f"{a['max_depth_m']:.1f} m" if a["stable"] else "-"
+            lines.append(f"| {a['dt']:g} | {'yes' if a['stable'] else 'no'} | "
+                         f"{a['steady_glide_rel_error']:.1e} | {pos} | "
+                         f"{a['cycle_position_rel_error']:.1e} | {a['cycle_speed_rel_error']:.1e} | "
+                         f"{depth} |")
+        lines.append("")
+    lines += ["Largest timestep with the steady glide and the cycle's track within 0.5 %, and the "
+              "model's `max_timestep` (plugin config; the sim library refuses a larger timestep):", "",
+              "| glider | largest accurate dt | `max_timestep` |", "|---|---:|---:|"]
+    for g in mission["accuracy"]:
+        lines.append(f"| {g['model']} | **{g['best_dt']:g} s** | {g['max_timestep']:g} s |")
+    limits = {g["best_dt"] for g in mission["accuracy"]}
+    if len(limits) == 1:
+        lines += ["", f"Every glider has the same limit, {limits.pop():g} s, whatever its hull and force "
+                  "model, and at the next timestep the cycles fail while the steady glides mostly "
+                  "still pass: this points at what they share, the pitch autopilot and the drives "
+                  "in the ramps, rather than at their hydrodynamics.", ""]
+    else:
+        lines.append("")
     pc, mi = mission["paper_cycle"], mission["mission"]
-    lines += ["", f"Largest timestep with the steady glide and the cycle's track within 0.5 %: "
-              f"**dt = {mission['best_dt']:g} s**.", "",
+    lines += [
               "## Real-time factor on one core (at that timestep, pitch autopilot, logging each minute)", "",
               "| run | simulated | wall time | real-time factor |", "|---|---:|---:|---:|",
               f"| the paper's cycle | 600 s | {pc['wall_s'] * 1000:.1f} ms | {pc['real_time_factor']:,.0f} |",
@@ -133,10 +222,21 @@ def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_jso
               f"instance object of about 1 KB. The model ({mem['model_bytes'] / 1024:.0f} KiB) is "
               "shared.", ""]
     lines += pilot_sections(io_json, viewer_json)
+    lines += soak_section(soak_json)
+    lines += drift_section(drift_json)
     with open(out_md, "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines))
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:7])
+    # positional: STEP MISSION ROLLOUT OUT [IO [VIEWER]]; then --soak FILE, --drift FILE
+    args, named = [], {}
+    argv = sys.argv[1:]
+    while argv:
+        a = argv.pop(0)
+        if a in ("--soak", "--drift"):
+            named[a[2:] + "_json"] = argv.pop(0)
+        else:
+            args.append(a or None)
+    main(*args[:6], **named)

@@ -236,13 +236,17 @@ int main(int argc, char** argv) {
       if (scene != Scene::kOpen && !g.scenes) continue;  // no contact geometry, no hull shape
       const std::string key = std::string(SceneKey(scene)) + "/" + g.name;
       if (key.find(filter) == std::string::npos) continue;
+      // on a seabed also at 0.1 s, where the paper's Slocum held in the soak
+      const bool seabed = scene == Scene::kFlat || scene == Scene::kSlope;
+      for (double dt : {dt_override, seabed && dt_override <= 0 ? 0.1 : -1.0}) {
+      if (dt < 0) continue;
       int fds[2];
       if (pipe(fds) != 0) return 1;
       std::fflush(stdout);
       const pid_t pid = fork();
       if (pid == 0) {
         close(fds[0]);
-        const std::string out = FlyCase(scene, g, days, dt_override);
+        const std::string out = FlyCase(scene, g, days, dt);
         const ssize_t n = write(fds[1], out.data(), out.size());
         _exit(n == static_cast<ssize_t>(out.size()) ? 0 : 1);
       }
@@ -265,6 +269,7 @@ int main(int argc, char** argv) {
                   usage.ru_maxrss / 1024.0);
       std::fflush(stdout);
       first = false;
+      }
     }
   }
   std::printf("]}\n");

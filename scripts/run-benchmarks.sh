@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets everything up (scripts/setup.sh), runs the benchmarks and writes docs/benchmarks.md.
-# Optional arguments: Monte Carlo runs (default 1000), mission days (default 30).
+# Optional arguments: Monte Carlo runs (default 1000), mission and soak days (default 30).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -19,5 +19,10 @@ echo "benchmarks: the Falcon driver's I/O loop (emulated Falcon), the viewer's f
 build/bin/glider-io-bench 5 > out/bench/io.json
 xvfb-run -a -s "-screen 0 1280x1024x24" .venv/bin/python bench/viewer_bench.py 120 \
   > out/bench/viewer.json
+echo "benchmarks: soak, ${days}-day missions in every scene (about 10 minutes)" >&2
+build/bin/glider-soak-bench "$days" > out/bench/soak.json
+echo "benchmarks: the drift of an open-loop yo timetable" >&2
+build/bin/glider-drift-bench 20 > out/bench/drift.json
 .venv/bin/python bench/report.py out/bench/step.json out/bench/mission.json \
-  out/bench/rollout.json docs/benchmarks.md out/bench/io.json out/bench/viewer.json
+  out/bench/rollout.json docs/benchmarks.md out/bench/io.json out/bench/viewer.json \
+  --soak out/bench/soak.json --drift out/bench/drift.json

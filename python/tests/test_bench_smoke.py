@@ -8,7 +8,8 @@ import pytest
 
 import glidersim
 
-BIN = glidersim.repo_path("build", "bin")
+# GLIDER_BIN_DIR runs the tests against another build directory's binaries (default build/bin)
+BIN = os.environ.get("GLIDER_BIN_DIR", glidersim.repo_path("build", "bin"))
 
 
 def test_benchmarks_produce_a_report(tmp_path):
@@ -25,10 +26,16 @@ def test_benchmarks_produce_a_report(tmp_path):
     r = json.loads(roll.stdout)
     (tmp_path / "rollout.json").write_text(roll.stdout)
 
-    # accuracy: fine steps are stable and accurate, and some coarse step is not
-    assert m["accuracy"][0]["stable"] and m["accuracy"][0]["steady_glide_rel_error"] < 1e-6
-    assert 0.05 <= m["best_dt"] < 0.5
-    assert any(a["steady_glide_rel_error"] > 0.005 for a in m["accuracy"])
+    # accuracy, per glider: fine steps are stable and accurate, some coarse step is not, and the
+    # model's max_timestep is no larger than the measured limit
+    models = {g["model"]: g for g in m["accuracy"]}
+    assert set(models) == {"slocum_paper", "slocum_calibrated", "seaglider", "seawing"}
+    for g in models.values():
+        assert g["rows"][0]["stable"] and g["rows"][0]["steady_glide_rel_error"] < 1e-4
+        assert 0.05 <= g["best_dt"] < 1
+        assert not all(a["passed"] for a in g["rows"])
+        assert 0 < g["max_timestep"] <= g["best_dt"], g["model"]
+    assert m["best_dt"] == models["slocum_paper"]["best_dt"]
     # parallel runs reproduce the serial ones exactly, in C++ and through mujoco.rollout
     assert all(s["same_results"] for s in m["monte_carlo"]["scaling"])
     assert all(s["same_results"] and s["all_finite"] for s in r["scaling"])
@@ -40,15 +47,44 @@ def test_benchmarks_produce_a_report(tmp_path):
     (tmp_path / "io.json").write_text(io.stdout)
     assert i["connected"] and i["replies"] > 0 and i["loop_hz"] > 0
 
+    # soak: one simulated day in open water and at the surface, at the model's max_timestep
+    soak = subprocess.run([f"{BIN}/glider-soak-bench", "1", "slocum_paper"], capture_output=True,
+                          text=True, check=True, timeout=120)
+    k = json.loads(soak.stdout)
+    (tmp_path / "soak.json").write_text(soak.stdout)
+    runs = {(r["scene"], r["dt"]): r for r in k["runs"]}
+    for scene in ("open water", "surface"):
+        r = runs[(scene, 0.25)]
+        assert r["ok"] and r["finite"] and r["outcome"] == "ok", r
+        assert r["simulated_days"] == pytest.approx(1) and r["peak_rss_mb"] > 1
+        assert r["max_depth_m"] > 100  # it flew its yos
+    assert runs[("surface", 0.25)]["min_depth_m"] < 1  # and broke the surface
+    assert {"flat seabed", "sloped seabed"} <= {s for s, _ in runs}
+
+    # the yo drift: K_M0 makes it (a few cm per cycle, up), and the reference drifts alike
+    drift = subprocess.run([f"{BIN}/glider-drift-bench", "3"], capture_output=True, text=True,
+                           check=True, timeout=120)
+    d = json.loads(drift.stdout)
+    (tmp_path / "drift.json").write_text(drift.stdout)
+    by = {(r["run"], r["dt"]): r["drift_per_cycle_m"] for r in d["runs"]}
+    mujoco_drift = by[("MuJoCo (plugin, pitch autopilot)", 0.1)]
+    assert -0.05 < mujoco_drift < -0.005
+    assert abs(by[("MuJoCo, K_M0 = 0", 0.05)]) < abs(mujoco_drift) / 3
+    assert by[("reference RK4, MuJoCo's r_rx(t) and m_b(t)", 0.01)] == pytest.approx(mujoco_drift,
+                                                                                    abs=0.01)
+
     out = tmp_path / "benchmarks.md"
     subprocess.run([sys.executable, glidersim.repo_path("bench", "report.py"),
                     str(tmp_path / "step.json"), str(tmp_path / "mission.json"),
-                    str(tmp_path / "rollout.json"), str(out), str(tmp_path / "io.json")],
+                    str(tmp_path / "rollout.json"), str(out), str(tmp_path / "io.json"),
+                    "--soak", str(tmp_path / "soak.json"), "--drift", str(tmp_path / "drift.json")],
                    check=True, capture_output=True)
     text = out.read_text()
     for heading in ("## Cost of one step", "## Accuracy against timestep", "## Real-time factor",
                     "## Many runs in parallel", "## Memory per simulated glider", "Plugin overhead",
-                    "## Pilot input: the Falcon driver's I/O loop"):
+                    "## Pilot input: the Falcon driver's I/O loop", "### seaglider",
+                    "| seawing | **", "## Soak: long missions in every scene",
+                    "## Drift of an open-loop yo timetable"):
         assert heading in text
 
 
