@@ -2,6 +2,8 @@
 
     python bench/report.py STEP.json MISSION.json ROLLOUT.json OUT.md [IO.json [VIEWER.json]]
         [--soak SOAK.json] [--drift DRIFT.json]
+    python bench/report.py --update OUT.md [--mission MISSION.json] [--soak SOAK.json]
+        [--drift DRIFT.json]   (replaces only those sections)
 """
 import json
 import os
@@ -122,38 +124,19 @@ def drift_section(drift_json):
               "steeper and rise further than the dives sink, more than the transition at the bottom "
               "gives back. A pure timetable has nothing to cancel that; real gliders inflect on "
               "depth.", ""]
+    every = [r for r in d["runs"] if r["run"].startswith("MuJoCo, the state read after every")]
+    if every:
+        lines += [f"Reading the state after every step (`Flight::State()`, which refreshes the "
+                  f"sensors between steps) changes the flight: the glides hold m_b at "
+                  f"{every[0]['dive_mb_kg']:.5f} kg instead of 0.27000 kg, and the reference driven "
+                  "by that flight's inputs sees the same. Logging once a second, as glider-run does, "
+                  "leaves it exact.", ""]
     return lines
 
 
-def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_json=None,
-         soak_json=None, drift_json=None):
-    step = step_medians(step_json)
-    mission = json.load(open(mission_json))
-    roll = json.load(open(rollout_json))
-    bare, plugin = step["MjStep/bare"], step["MjStep/plugin"]
-    overhead = plugin / bare - 1
-    lines = [
-        "# Benchmarks", "",
-        f"Machine: {machine()}.", "",
-        "Reproduce with `bash scripts/run-benchmarks.sh` (about five minutes). Timings are medians",
-        "of five repetitions; the machine is a shared 2-core VM, so expect a few percent of noise.", "",
-        "## Cost of one step (the paper's Slocum, gliding)", "",
-        "| what | time per step | relative to the bare model |", "|---|---:|---:|",
-    ]
-    names = [("MjStep/bare", "`mj_step`, bare multibody (no water)"),
-             ("MjStep/plugin", "`mj_step` with `glider.hydro` (forces and sensor)"),
-             ("MjStep/plugin_without_sensor", "`mj_step` with `glider.hydro`, no sensor"),
-             ("MjStep/ellipsoid_fluid", "`mj_step` with MuJoCo's ellipsoid fluid model instead"),
-             ("PluginCallbacks", "the plugin's own callbacks alone (passive + sensor + advance)"),
-             ("ReferenceHeun", "reference integration of the equations, one Heun step")]
-    for key, label in names:
-        if key in step:
-            lines.append(f"| {label} | {step[key] / 1000:.2f} us | {step[key] / bare:.2f} |")
-    lines += ["", f"Plugin overhead: **{100 * overhead:.0f} %** of a bare step (target: at most 15 %). "
-              f"The plugin's own callbacks take {100 * step['PluginCallbacks'] / bare:.0f} % of a bare "
-              "step; the rest is MuJoCo's plugin machinery (dispatch, plugin sensors) and the cache "
-              "effects of running it.", "",
-              "## Accuracy against timestep (pitch autopilot, `implicitfast`)", "",
+def accuracy_section(mission):
+    """the accuracy of every glider against timestep and its limit (bench/mission_bench.cc)"""
+    lines = ["## Accuracy against timestep (pitch autopilot, `implicitfast`)", "",
               "Every glider flies a cycle within its own actuator ranges (level, a dive, a climb, "
               "level: the paper's cycle of Tables 3-4 at the glider's own pitch and m_b set points, "
               "stretched in time where its pump is slow) and a 400 s dive hold (times the same "
@@ -191,6 +174,61 @@ def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_jso
                   "in the ramps, rather than at their hydrodynamics.", ""]
     else:
         lines.append("")
+    return lines
+
+
+def update(out_md, mission_json=None, soak_json=None, drift_json=None):
+    """replaces the accuracy, soak and drift sections of an existing report, keeping the rest
+    (for when only those were rerun: they measure no time, except the soak's wall seconds)"""
+    text = open(out_md).read()
+    sections = {"## Accuracy against timestep": accuracy_section(json.load(open(mission_json)))
+                if mission_json else None,
+                "## Soak: long missions": soak_section(soak_json) if soak_json else None,
+                "## Drift of an open-loop yo timetable": drift_section(drift_json)
+                if drift_json else None}
+    for heading, lines in sections.items():
+        if not lines:
+            continue
+        new = "\n".join(lines)
+        start = text.find(heading)
+        if start < 0:
+            text = text.rstrip("\n") + "\n\n" + new
+            continue
+        end = text.find("\n## ", start + 1)
+        text = text[:start] + new + ("\n" + text[end + 1:] if end >= 0 else "")
+    with open(out_md, "w") as f:
+        f.write(text.rstrip("\n") + "\n")
+
+
+def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_json=None,
+         soak_json=None, drift_json=None):
+    step = step_medians(step_json)
+    mission = json.load(open(mission_json))
+    roll = json.load(open(rollout_json))
+    bare, plugin = step["MjStep/bare"], step["MjStep/plugin"]
+    overhead = plugin / bare - 1
+    lines = [
+        "# Benchmarks", "",
+        f"Machine: {machine()}.", "",
+        "Reproduce with `bash scripts/run-benchmarks.sh` (about five minutes). Timings are medians",
+        "of five repetitions; the machine is a shared 2-core VM, so expect a few percent of noise.", "",
+        "## Cost of one step (the paper's Slocum, gliding)", "",
+        "| what | time per step | relative to the bare model |", "|---|---:|---:|",
+    ]
+    names = [("MjStep/bare", "`mj_step`, bare multibody (no water)"),
+             ("MjStep/plugin", "`mj_step` with `glider.hydro` (forces and sensor)"),
+             ("MjStep/plugin_without_sensor", "`mj_step` with `glider.hydro`, no sensor"),
+             ("MjStep/ellipsoid_fluid", "`mj_step` with MuJoCo's ellipsoid fluid model instead"),
+             ("PluginCallbacks", "the plugin's own callbacks alone (passive + sensor + advance)"),
+             ("ReferenceHeun", "reference integration of the equations, one Heun step")]
+    for key, label in names:
+        if key in step:
+            lines.append(f"| {label} | {step[key] / 1000:.2f} us | {step[key] / bare:.2f} |")
+    lines += ["", f"Plugin overhead: **{100 * overhead:.0f} %** of a bare step (target: at most 15 %). "
+              f"The plugin's own callbacks take {100 * step['PluginCallbacks'] / bare:.0f} % of a bare "
+              "step; the rest is MuJoCo's plugin machinery (dispatch, plugin sensors) and the cache "
+              "effects of running it.", ""]
+    lines += accuracy_section(mission)
     pc, mi = mission["paper_cycle"], mission["mission"]
     lines += [
               "## Real-time factor on one core (at that timestep, pitch autopilot, logging each minute)", "",
@@ -231,12 +269,16 @@ def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_jso
 
 if __name__ == "__main__":
     # positional: STEP MISSION ROLLOUT OUT [IO [VIEWER]]; then --soak FILE, --drift FILE
+    # or: --update OUT.md [--mission MISSION.json] [--soak SOAK.json] [--drift DRIFT.json]
     args, named = [], {}
     argv = sys.argv[1:]
     while argv:
         a = argv.pop(0)
-        if a in ("--soak", "--drift"):
+        if a in ("--soak", "--drift", "--mission", "--update"):
             named[a[2:] + "_json"] = argv.pop(0)
         else:
             args.append(a or None)
-    main(*args[:6], **named)
+    if "update_json" in named:
+        update(named.pop("update_json"), **named)
+    else:
+        main(*args[:6], **named)
