@@ -56,7 +56,8 @@ def test_symlinks_stay_links_and_their_targets_get_the_files(tmp_path):
         (tmp_path / target).write_text("old")
         os.symlink(target, tmp_path / f"{kind}_link")
     r = run_viewer(tmp_path, "--frames", "3", "--steps-per-frame", "100",
-                   "--log", str(tmp_path / "log_link"), "--ui-layout", str(tmp_path / "layout_link"),
+                   "--log", str(tmp_path / "log_link"),
+                   "--ui-layout", str(tmp_path / "layout_link"),
                    "--screenshot", str(tmp_path / "shot_link"))
     assert r.returncode == 0, r.stderr
     for kind, target in names.items():
