@@ -25,6 +25,7 @@ constexpr double kE2 = kF * (2.0 - kF);
 double WrapLon(double lon) {
   double w = std::fmod(lon + 180.0, 360.0);
   if (w < 0) w += 360.0;
+  if (w >= 360.0) w = 0.0;  // -1e-14 + 360 rounds to 360: that is -180, not +180
   return w - 180.0;
 }
 

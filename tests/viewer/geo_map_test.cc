@@ -102,6 +102,22 @@ TEST(GeoTest, AcrossTheAntimeridian) {
   EXPECT_NEAR(e, 50e3, 1e-6);
 }
 
+// found by fuzz/geo_map_fuzzer (a whole-world map about 0 N 0 E): a hair west of -180 wrapped to
+// +180, outside the documented [-180, 180)
+TEST(GeoTest, WrapsJustWestOfMinus180IntoRange) {
+  const GeoOrigin o{0.0, 0.0};
+  double e = 0, n = 0;
+  LatLonToLocal(o, {0.0, -180.0}, &e, &n);
+  for (double east : {e, std::nextafter(e, -1e300), e - 1e-9}) {
+    const LatLon p = LocalToLatLon(o, east, n);
+    EXPECT_GE(p.lon_deg, -180.0) << east;
+    EXPECT_LT(p.lon_deg, 180.0) << east;
+    EXPECT_NEAR(std::remainder(p.lon_deg + 180.0, 360.0), 0.0, 1e-9) << east;
+  }
+  const LatLon q = LocalToLatLon({0.0, -179.0}, 0.0, 0.0);  // unchanged inside the range
+  EXPECT_EQ(q.lon_deg, -179.0);
+}
+
 TEST(GeoTest, AccuracyAgainstSphericalDistance) {
   // 10 km north-east of 25 N: the flat mapping and a great circle (haversine on the mean
   // radius; the ellipsoid differs by well under 1%) agree to the documented order (~7 m)
