@@ -9,3 +9,4 @@ if [ -d python/tests ]; then
   xvfb-run -a -s "-screen 0 1280x1024x24" .venv/bin/python -m pytest -q python/tests
 fi
 bash scripts/run-fuzz.sh  # the fuzz stage: each libFuzzer target briefly on its seed corpus (fuzz/README.md)
+bash scripts/run-sanitizers.sh  # ASan + UBSan + LSan build in build-asan/: ctest and a runner/viewer smoke set
