@@ -210,9 +210,15 @@ bool Flight::Reset(std::string* error) {
   }
   pitch_.Reset();
   if (!GuardedForward(m_, d_, error)) return false;
+  CacheSensedBuoyancy();
+  return true;
+}
+
+void Flight::CacheSensedBuoyancy() {
+  // the sensors were just computed at the current state, with the current bladder activation
   act_at_forward_ = glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
   mb_at_zero_ = NetBuoyancyAtZeroBladder();
-  return true;
+  density_at_forward_ = LocalDensity();
 }
 
 double Flight::LocalDensity() const {
@@ -247,9 +253,10 @@ void Flight::ApplySchedule() {
     d_->ctrl[glider_.mass_x] = s.At(Column::kRrxM, t) - glider_.rrx_neutral;
   }
   if (s.Has(Column::kMbKg)) {
-    // the plugin's own m_b and density (sensor) fix m_b at zero bladder, wherever the glider is
-    mb_at_zero_ = NetBuoyancyAtZeroBladder();
-    d_->ctrl[glider_.bladder] = 1e3 * (mb_at_zero_ - s.At(Column::kMbKg, t)) / LocalDensity();
+    // the plugin's own m_b and density fix m_b at zero bladder, wherever the glider is: as the
+    // last step's forward pass sensed them (cached then, so reading the state between steps,
+    // which recomputes the sensors, cannot change the flight)
+    d_->ctrl[glider_.bladder] = 1e3 * (mb_at_zero_ - s.At(Column::kMbKg, t)) / density_at_forward_;
   } else if (s.Has(Column::kBladderCc)) {
     d_->ctrl[glider_.bladder] = 1e-3 * s.At(Column::kBladderCc, t);
   }
@@ -263,7 +270,7 @@ bool Flight::Step(std::string* error) {
     return false;
   }
   ApplySchedule();
-  act_at_forward_ = glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
+  const double act_before = glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
   const int bad_before = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                          d_->warning[mjWARN_BADQPOS].number;
   const double t = d_->time;
@@ -293,6 +300,10 @@ bool Flight::Step(std::string* error) {
     *error = failed_;
     return false;
   }
+  // the step's forward pass sensed the state it started from, with the activation it had then
+  act_at_forward_ = act_before;
+  mb_at_zero_ = NetBuoyancyAtZeroBladder();
+  density_at_forward_ = LocalDensity();
   const double depth = -d_->qpos[m_->jnt_qposadr[m_->body_jntadr[glider_.hull]] + 2];
   if (depth > glider_.crush_depth) {
     char buf[200];

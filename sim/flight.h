@@ -78,8 +78,10 @@ class Flight {
   std::optional<Schedule> schedule_;
   FlightOptions options_;
   PitchController pitch_;
+  void CacheSensedBuoyancy();   // mb_at_zero_ and the density from sensors just computed
   double mb_at_zero_ = 0;       // net buoyancy with the bladder at zero, kg
-  double act_at_forward_ = 0;   // bladder activation when the sensors were last computed, L
+  double density_at_forward_ = 1025;  // water density at the CB then, kg/m^3
+  double act_at_forward_ = 0;   // bladder activation when the step's sensors were computed, L
   std::string failed_;          // why the flight failed, "" while it flies
 };
 

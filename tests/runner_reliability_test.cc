@@ -233,6 +233,21 @@ TEST(RunnerReliability, TheCrushDepthEndsTheFlight) {
   EXPECT_EQ(RunCli(kSlocum + " --depth0 400 --duration 1 --quiet").status, 2);
 }
 
+TEST(RunnerReliability, HowOftenRowsAreLoggedDoesNotChangeTheFlight) {
+  // reading the state recomputes the sensors; the m_b schedule once read them back and flew
+  // 4 cm differently over the paper cycle when every step was logged
+  const std::string sched = SourcePath("missions/paper_cycle.csv");
+  const std::string sparse = TempDir() + "/sparse.csv", dense = TempDir() + "/dense.csv";
+  ASSERT_EQ(RunCli(kSlocum + " --schedule " + sched + " --log-interval 600 --out " + sparse +
+                   " --quiet").status, 0);
+  ASSERT_EQ(RunCli(kSlocum + " --schedule " + sched + " --log-interval 0.01 --out " + dense +
+                   " --quiet").status, 0);
+  const auto a = Rows(sparse), b = Rows(dense);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 60001u);
+  EXPECT_EQ(a.back(), b.back());  // the same numbers, to the last digit
+}
+
 TEST(RunnerReliability, MujocoWarningsGoToStderrNotALogFile) {
   // MuJoCo's own fluid model switched on: the plugin warns while the model loads
   const std::string model = SlocumWith("fluid_on.xml", "density=\"0\" viscosity=\"0\"",
