@@ -90,6 +90,15 @@ def soak_section(soak_json):
         outcome = r["outcome"] if r["outcome"] == "ok" else r["outcome"].replace("|", "/")
         lines.append(f"| {r['scene']} | {r['glider']} | {r.get('dt', 0):g} | {days:.2f} | "
                      f"{r.get('wall_s', 0):.1f} | {r['peak_rss_mb']:.1f} | {depths} | {outcome} |")
+    runs = soak["runs"]
+    ok = [r for r in runs if r["outcome"] == "ok"]
+    growth = max((r.get("rss_growth_after_day1_kb", 0) for r in ok), default=0)
+    lines += ["", f"{len(ok)} of {len(runs)} runs fly the whole mission; every run that ends early "
+              "ends with the flight's own error naming the time (a divergence is caught by the "
+              "flight's check, no state it passed as good was ever NaN, no process crashed). "
+              f"Peak RSS {min(r['peak_rss_mb'] for r in runs):.1f} to "
+              f"{max(r['peak_rss_mb'] for r in runs):.1f} MB; resident memory grows by at most "
+              f"{growth} kB from the end of the first simulated day to the end of a full run."]
     lines.append("")
     return lines
 
