@@ -60,9 +60,11 @@ glider_fuzz_library(glider_fuzz_input_script "${CMAKE_SOURCE_DIR}/viewer/input_s
 target_include_directories(glider_fuzz_input_script PRIVATE "${GLIDER_GLFW_INCLUDE_DIR}")
 glider_fuzzer(input_script glider_fuzz_input_script)
 
-# 5. the replay CSV (the run CSV's columns from sim/run_log.cc; frames for PoseFromState)
+# 5. the replay CSV (the run CSV's columns from sim/run_log.cc; frames and the MuJoCo guard for
+# PoseFromState; a new dependency of a parser is a new source here)
 glider_fuzz_library(glider_fuzz_replay "${CMAKE_SOURCE_DIR}/viewer/replay.cc"
                     "${CMAKE_SOURCE_DIR}/sim/run_log.cc" "${CMAKE_SOURCE_DIR}/sim/output_file.cc"
+                    "${CMAKE_SOURCE_DIR}/sim/mujoco_guard.cc"
                     "${CMAKE_SOURCE_DIR}/plugin/physics/frames.cc")
 target_link_libraries(glider_fuzz_replay PUBLIC Eigen3::Eigen mujoco::mujoco)
 glider_fuzzer(replay glider_fuzz_replay)
