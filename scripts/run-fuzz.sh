@@ -32,10 +32,8 @@ for t in "${targets[@]}"; do
   extra=()
   asan="$ASAN_OPTIONS"
   case "$t" in
-    # the config keys; leaks off: a config the plugin rejects leaks MuJoCo's compile-time mjData
-    # and the plugin's message (issue 11, item 9: fuzz/README.md "Known")
-    plugin_config) extra=(-dict=fuzz/plugin_config.dict -detect_leaks=0)
-                   asan="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" ;;
+    # the config keys
+    plugin_config) extra=(-dict=fuzz/plugin_config.dict) ;;
   esac
   rc=0
   ASAN_OPTIONS="$asan" "build-fuzz/fuzz/${t}_fuzzer" "$work/$t/corpus" -max_total_time="$seconds" -timeout=10 \

@@ -1,4 +1,5 @@
 // Registration of glider.hydro with MuJoCo: runs when the shared library is loaded.
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,23 @@ namespace {
 
 HydroPlugin* Get(const mjData* d, int instance) {
   return reinterpret_cast<HydroPlugin*>(d->plugin_data[instance]);
+}
+
+// why the last init on this thread failed; plain storage, as mju_error jumps over destructors
+thread_local char init_error[2048];
+const char* InitError() { return init_error; }
+
+// makes the instance; false with the reason in init_error. Every C++ object lives in here, so
+// they are all gone before the caller raises.
+bool InitInstance(const mjModel* m, mjData* d, int instance) {
+  std::string error;
+  std::unique_ptr<HydroPlugin> p = HydroPlugin::Create(m, instance, &error);
+  if (!p) {
+    std::snprintf(init_error, sizeof(init_error), "%s", error.c_str());
+    return false;
+  }
+  d->plugin_data[instance] = reinterpret_cast<uintptr_t>(p.release());
+  return true;
 }
 
 }  // namespace
@@ -34,16 +52,16 @@ void HydroPlugin::RegisterPlugin() {
   plugin.nstate = +[](const mjModel*, int) { return static_cast<int>(HydroPlugin::kStateSize); };
   plugin.nsensordata = +[](const mjModel*, int, int) { return static_cast<int>(kSensorCount); };
   plugin.init = +[](const mjModel* m, mjData* d, int instance) {
-    std::string error;
-    std::unique_ptr<HydroPlugin> p = HydroPlugin::Create(m, instance, &error);
-    if (!p) {
-      // raised as an error so the model's loader reports the key (MuJoCo's compiler turns it
-      // into its load error); a model that compiled never fails here later
-      mju_error("%s", error.c_str());
-      return -1;
-    }
-    d->plugin_data[instance] = reinterpret_cast<uintptr_t>(p.release());
-    return 0;
+    if (InitInstance(m, d, instance)) return 0;
+    // raised as an error so the model's loader reports the key (MuJoCo's compiler turns it into
+    // its load error). mju_error does not return, so first do what MuJoCo itself does when an
+    // init fails (mj_initPlugin: free the half-made mjData, then raise): with a bare return -1
+    // the key would be lost, and raising without freeing leaked the data on every failed load
+    mju_free(d->buffer);
+    mju_free(d->arena);
+    mju_free(d);
+    mju_error("%s", InitError());
+    return -1;
   };
   plugin.destroy = +[](mjData* d, int instance) {
     delete Get(d, instance);
