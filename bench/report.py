@@ -134,7 +134,10 @@ def drift_section(drift_json):
               "gives back. A pure timetable has nothing to cancel that; real gliders inflect on "
               "depth.", ""]
     every = [r for r in d["runs"] if r["run"].startswith("MuJoCo, the state read after every")]
-    if every:
+    if every and abs(every[0]["dive_mb_kg"] - 0.27) < 1e-5:
+        lines += ["Reading the state after every step (`Flight::State()`, which refreshes the "
+                  "sensors between steps) flies the same yos as reading it once a second.", ""]
+    elif every:
         lines += [f"Reading the state after every step (`Flight::State()`, which refreshes the "
                   f"sensors between steps) changes the flight: the glides hold m_b at "
                   f"{every[0]['dive_mb_kg']:.5f} kg instead of 0.27000 kg, and the reference driven "
