@@ -75,7 +75,7 @@ expect 0 run-cycle-current "$run" models/slocum_paper/slocum_paper.xml \
 rows "$work/cycle.csv" 60 run-cycle-current
 # landings on the flat and the sloped seabed (contacts: the glider comes to rest on its hull,
 # CB 0.107 m above the plane 30 m down), and the surface
-printf 't,mb_kg\n0,0.27\n' >"$work/heavy.csv"
+printf 't,mb_kg\n0,0.2\n' >"$work/heavy.csv"
 expect 0 run-seafloor-flat "$run" models/scenes/slocum_paper_seafloor_flat.xml --depth0 29 \
   --schedule "$work/heavy.csv" --duration 20 --quiet --out "$work/seafloor_flat.csv"
 rows "$work/seafloor_flat.csv" 20 run-seafloor-flat
@@ -83,8 +83,8 @@ landed=$(tail -n 1 "$work/seafloor_flat.csv" 2>/dev/null | cut -d, -f4)
 awk -v d="${landed:-0}" 'BEGIN { exit !(d > 29.8 && d < 29.95) }' ||
   fail "run-seafloor-flat: final depth ${landed:-none} m, expected resting at about 29.89 m"
 expect 0 run-seafloor-slope "$run" models/scenes/slocum_calibrated_seafloor_slope.xml --depth0 29 \
-  --schedule "$work/heavy.csv" --duration 20 --quiet --out "$work/seafloor_slope.csv"
-rows "$work/seafloor_slope.csv" 20 run-seafloor-slope
+  --schedule "$work/heavy.csv" --duration 30 --quiet --out "$work/seafloor_slope.csv"
+rows "$work/seafloor_slope.csv" 30 run-seafloor-slope
 expect 0 run-surface "$run" models/scenes/slocum_paper_surface.xml --duration 20 --quiet \
   --out "$work/surface.csv"
 rows "$work/surface.csv" 20 run-surface
