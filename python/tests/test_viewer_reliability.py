@@ -254,21 +254,30 @@ def test_keyboard_mapping_is_flown(tmp_path):
 # -- many events in one frame
 
 
+def peak_rss_kb(tmp_path, script_lines, *args):
+    """runs the viewer on a script; its exit code and peak resident memory (kB)"""
+    script = tmp_path / "events.script"
+    script.write_text("".join(line + "\n" for line in script_lines))
+    with open(tmp_path / "stderr.txt", "w") as err:
+        p = subprocess.Popen([VIEWER, SLOCUM, "--frames", "4", "--steps-per-frame", "10",
+                              "--script", str(script), "--map", "none",
+                              "--screenshot", str(tmp_path / "shot.png"), *args], stderr=err)
+        _, status, usage = os.wait4(p.pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0, (tmp_path / "stderr.txt").read_text()
+    return usage.ru_maxrss
+
+
 def test_ten_thousand_key_presses_in_one_frame(tmp_path):
-    # 10,000 presses in frame 1: 4,000 single steps (S), 3,000 PageDown, and 3,000 view keys
-    # (each of which used to redraw the whole panel: 10 ms and GL memory a key, 2 GB in all)
+    # 10,000 presses in frame 1: 4,000 single steps (S), 3,000 PageDown, and 3,000 view keys.
+    # S and the view keys used to redraw the whole panel each (in Mesa's software renderer,
+    # 10-15 ms and 60-170 kB of memory a key): 10,000 took 100-170 s and up to 1.7 GB
     keys = ["S"] * 4000 + ["PAGE_DOWN"] * 3000 + ["1", "2", "3", "4", "0"] * 600
     keys[-1] = "3"  # ends on the xz view alone
     layout = tmp_path / "after.json"
-    script = tmp_path / "many.script"
-    script.write_text("".join(f"1 key {k}\n" for k in keys) + f"3 layout {layout}\n")
     log = tmp_path / "flight.csv"
-    with open(tmp_path / "stderr.txt", "w") as err:
-        p = subprocess.Popen([VIEWER, SLOCUM, "--frames", "4", "--steps-per-frame", "10",
-                              "--script", str(script), "--log", str(log), "--map", "none",
-                              "--screenshot", str(tmp_path / "shot.png")], stderr=err)
-        _, status, usage = os.wait4(p.pid, 0)
-    assert os.waitstatus_to_exitcode(status) == 0, (tmp_path / "stderr.txt").read_text()
+    baseline = peak_rss_kb(tmp_path, [f"3 layout {layout}"])
+    peak = peak_rss_kb(tmp_path, [f"1 key {k}" for k in keys] + [f"3 layout {layout}"],
+                       "--log", str(log))
     after = json.loads(layout.read_text())
     # frame 0 ran 10 steps; S pauses and steps: 4,000 more
     assert after["time"] == pytest.approx(4010 * DT)
@@ -276,5 +285,5 @@ def test_ten_thousand_key_presses_in_one_frame(tmp_path):
     rows = [line.split(",") for line in log.read_text().splitlines()]
     bladder = rows[0].index("bladder_cc")
     assert float(rows[-1][bladder]) == pytest.approx(-270, abs=1)  # full heavy
-    # a few hundred MB (MuJoCo, the GL context, the map-less scene), not gigabytes
-    assert usage.ru_maxrss < 800 * 1024, usage.ru_maxrss
+    # the presses cost next to no memory over the same run without them (they cost 450 MB)
+    assert peak < baseline + 100 * 1024, (baseline, peak)
