@@ -147,7 +147,7 @@ std::string FlyCase(Scene scene, const Glider& g, double days, double dt_overrid
   std::optional<sim::Schedule> schedule =
       sim::Schedule::Parse(Schedule(g, yo, days), "soak", &error);
   sim::FlightOptions options;
-  options.dt = gm ? gm->max_timestep : 0;  // at the model's own limit, enforced
+  options.dt = gm ? gm->timestep_limit() : 0;  // at the glider's (or scene's) limit, enforced
   if (dt_override > 0) {  // measuring where a scene's limit lies
     options.dt = dt_override;
     options.enforce_max_timestep = false;
@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
   using namespace glider::bench;
   const double days = argc > 1 ? std::atof(argv[1]) : 30;
   const std::string filter = argc > 2 ? argv[2] : "";
-  const double dt_override = argc > 3 ? std::atof(argv[3]) : 0;  // 0: each model's max_timestep
+  const double dt_override = argc > 3 ? std::atof(argv[3]) : 0;  // 0: each glider's limit
   if (!(days > 0 && days <= 365)) {
     std::fprintf(stderr, "usage: glider-soak-bench [DAYS in (0, 365]] [FILTER] [DT]\n");
     return 2;
@@ -236,10 +236,8 @@ int main(int argc, char** argv) {
       if (scene != Scene::kOpen && !g.scenes) continue;  // no contact geometry, no hull shape
       const std::string key = std::string(SceneKey(scene)) + "/" + g.name;
       if (key.find(filter) == std::string::npos) continue;
-      // on a seabed also at 0.1 s, where the paper's Slocum held in the soak
-      const bool seabed = scene == Scene::kFlat || scene == Scene::kSlope;
-      for (double dt : {dt_override, seabed && dt_override <= 0 ? 0.1 : -1.0}) {
-      if (dt < 0) continue;
+      // each scene at its own limit (env files carry scene_max_timestep), or at DT
+      for (double dt : {dt_override}) {
       int fds[2];
       if (pipe(fds) != 0) return 1;
       std::fflush(stdout);

@@ -87,6 +87,13 @@ bool Flight::CheckOptions(const mjModel* m, const GliderModel& g, const FlightOp
                  "max_timestep, measured in docs/benchmarks.md): flights beyond it come out "
                  "wrong").c_str(), dt, g.max_timestep);
   }
+  if (o.enforce_max_timestep && g.scene_max_timestep > 0 &&
+      dt > g.scene_max_timestep * (1 + 1e-9)) {
+    return fail((whose + " is larger than this scene's limit, %g s (<numeric name=\""
+                 "scene_max_timestep\"> in its env file, measured in docs/benchmarks.md): "
+                 "its contacts or its surface diverge beyond it").c_str(), dt,
+                g.scene_max_timestep);
+  }
   // the current: the option's, else the model's opt.wind
   if (o.current_mps) {
     if (!(std::isfinite(*o.current_mps) && *o.current_mps >= 0 && *o.current_mps <= kMaxCurrent)) {

@@ -74,6 +74,11 @@ std::optional<GliderModel> GliderModel::Find(const mjModel* m, std::string* erro
   // the plugin checked these keys when the model compiled
   const char* max_dt = mj_getPluginConfig(m, g.instance, "max_timestep");
   if (max_dt && *max_dt) g.max_timestep = std::strtod(max_dt, nullptr);
+  // a scene (seabed contact, the surface's heave) may need a smaller step than open water
+  const int scene_dt = mj_name2id(m, mjOBJ_NUMERIC, "scene_max_timestep");
+  if (scene_dt >= 0 && m->numeric_size[scene_dt] >= 1) {
+    g.scene_max_timestep = m->numeric_data[m->numeric_adr[scene_dt]];
+  }
   const char* crush = mj_getPluginConfig(m, g.instance, "crush_depth");
   if (crush && *crush) g.crush_depth = std::strtod(crush, nullptr);
   for (int s = 0; s < m->nsensor; ++s) {

@@ -37,7 +37,15 @@ struct GliderModel {
   double rrx_neutral = 0;    // r_rx at slide position 0, m
   double density = 1025;     // water density of the plugin config, kg/m^3
   double max_timestep = 1;   // largest accurate timestep (config max_timestep), s
+  double scene_max_timestep = 0;  // the scene's own limit (<numeric name="scene_max_timestep">
+                                  // in its env file), s; 0: none
   double crush_depth = 11000;  // deeper the hull implodes (config crush_depth), m
+
+  // the largest timestep the front ends fly this glider at in this scene, s
+  double timestep_limit() const {
+    return scene_max_timestep > 0 && scene_max_timestep < max_timestep ? scene_max_timestep
+                                                                       : max_timestep;
+  }
 
   // finds the first glider of a model; nullopt with a message if it has none
   static std::optional<GliderModel> Find(const mjModel* m, std::string* error);

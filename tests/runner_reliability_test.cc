@@ -54,11 +54,11 @@ TEST(RunnerReliability, StartingInsideTheSeabedIsAnInputError) {
 }
 
 TEST(RunnerReliability, HeavyLandingsFlyOnAtEveryTimestep) {
-  // dives onto the seabed at the documented timesteps: 4 of 32 such landings at dt 0.25 ended
-  // with MuJoCo out of memory
+  // dives onto the seabed at the timesteps the scene allows (4 of 32 such landings at dt 0.25
+  // ended with MuJoCo out of memory)
   const std::string out = TempDir() + "/landing.csv";
   const std::string sched = Write("land.csv", "t,mb_kg,pitch_deg\n0,0.27,-35\n");
-  for (const std::string dt : {"0.01", "0.1", "0.25"}) {
+  for (const std::string dt : {"0.01", "0.05", "0.1"}) {
     for (const std::string heading : {"0", "123"}) {
       const CliResult r = RunCli(kSeabed + " --schedule " + sched + " --depth0 25 --heading " +
                                  heading + " --dt " + dt + " --duration 300 --out " + out +
@@ -71,6 +71,10 @@ TEST(RunnerReliability, HeavyLandingsFlyOnAtEveryTimestep) {
       EXPECT_LT(std::stod(rows.back()[3]), 30) << dt;
     }
   }
+  // beyond the seabed's own limit (0.1 s: landings diverged at 0.25 s) a flight is refused
+  const CliResult r = RunCli(kSeabed + " --dt 0.25 --duration 10 --out " + out + " --quiet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("larger than this scene's limit, 0.1 s"), std::string::npos) << r.err;
 }
 
 TEST(RunnerReliability, MujocoErrorIsExitOneNamingTheTime) {
