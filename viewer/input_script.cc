@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <limits>
 #include <sstream>
 
 namespace glider::viewer {
@@ -52,8 +53,10 @@ std::optional<std::vector<ScriptEvent>> LoadInputScript(const std::string& path,
     ScriptEvent e;
     char* end = nullptr;
     const long frame = std::strtol(frame_word.c_str(), &end, 10);
-    if (*end != '\0' || frame < 0) return fail("frame must be a whole number >= 0, not '" +
-                                               frame_word + "'");
+    if (*end != '\0' || frame < 0 || frame > std::numeric_limits<int>::max()) {
+      return fail("frame must be a whole number from 0 to " +
+                  std::to_string(std::numeric_limits<int>::max()) + ", not '" + frame_word + "'");
+    }
     e.frame = static_cast<int>(frame);
     if (!(words >> verb)) return fail("missing event after the frame");
     auto number_arg = [&](double* v) {

@@ -63,6 +63,12 @@ std::optional<std::vector<sim::GliderState>> LoadRunCsv(const std::string& path,
                  ": not a finite number";
         return std::nullopt;
       }
+      // no glider state comes near it, and differences of such values stay finite
+      if (std::fabs(x) > 1e12) {
+        *error = path + ":" + std::to_string(n) + ":" + std::to_string(i + 1) +
+                 ": out of range for a glider state (|value| <= 1e12)";
+        return std::nullopt;
+      }
       v.push_back(x);
     }
     if (!rows.empty() && !(v[0] > rows.back().t)) {

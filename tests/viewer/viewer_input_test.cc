@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/flight.h"
+#include "sim/run_log.h"
 #include "test_util.h"
 #include "viewer/app_devices.h"
 #include "viewer/input_script.h"
@@ -18,6 +19,7 @@
 #include "viewer/mouse_device.h"
 #include "viewer/options.h"
 #include "viewer/pilot_input.h"
+#include "viewer/replay.h"
 
 namespace glider::viewer {
 namespace {
@@ -116,6 +118,8 @@ TEST(InputScript, NamesTheBadLine) {
       {"1\n", ":1: missing event"},
       {"1 wiggle\n", ":1: unknown event 'wiggle'"},
       {"1 move 3\n", ":1: move needs X Y"},
+      // once cast to int: a frame past 2^31 came out negative
+      {"3000000000 key UP\n", ":1: frame must be a whole number from 0 to 2147483647"},
   };
   for (const auto& [text, message] : bad) {
     const std::string path = WriteTemp("viewer_script_bad.txt", text);
@@ -126,6 +130,29 @@ TEST(InputScript, NamesTheBadLine) {
   std::string error;
   EXPECT_FALSE(LoadInputScript("/nonexistent/script.txt", &error));
   EXPECT_EQ(error, "/nonexistent/script.txt: cannot open input script");
+}
+
+TEST(Replay, ValuesNoGliderStateReachesAreRefused) {
+  // rows near +-1.7e308 made the interpolation's differences overflow into NaN states
+  std::string header;
+  for (const std::string& c : sim::RunColumns()) header += (header.empty() ? "" : ",") + c;
+  std::string zeros, huge;
+  for (size_t i = 1; i < sim::RunColumns().size(); ++i) {
+    zeros += ",0";
+    huge += i == 3 ? ",1.7e308" : ",0";  // depth
+  }
+  const std::string path =
+      WriteTemp("replay_huge.csv", header + "\n0" + zeros + "\n1" + huge + "\n");
+  std::string error;
+  EXPECT_FALSE(LoadRunCsv(path, &error));
+  EXPECT_NE(error.find(path + ":3:4: out of range for a glider state"), std::string::npos)
+      << error;
+  const std::string fine = WriteTemp("replay_fine.csv", header + "\n0" + zeros + "\n1" + zeros +
+                                                         "\n");
+  const auto rows = LoadRunCsv(fine, &error);
+  ASSERT_TRUE(rows) << error;
+  const sim::GliderState mid = Interpolate(*rows, 0.5);
+  EXPECT_EQ(mid.depth, 0);
 }
 
 TEST(ModelCatalog, ListsGlidersAndScenesOnDisk) {
