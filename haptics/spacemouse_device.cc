@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <spnav.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include <algorithm>
@@ -110,6 +111,18 @@ void SpaceMouseDevice::TryOpen() {
   ++open_attempts_;
   if (g_connection_taken) {
     state_.status = "another SpaceMouseDevice holds libspnav's connection";
+    return;
+  }
+  // no socket, no daemon: say so without asking libspnav, whose failed opens leak 48 bytes
+  // each (libspnav 1.0), once a second for as long as the viewer waits
+  const std::string path = spacemouse::SocketPath();
+  struct stat st;
+  const bool found = stat(path.c_str(), &st) == 0;
+  if (!found || !S_ISSOCK(st.st_mode)) {
+    state_.connected = false;
+    state_.status = "spacenavd not running (cannot connect to " + path + ": " +
+                    (found ? std::string("not a socket") : std::string(std::strerror(errno))) +
+                    ")";
     return;
   }
   ScopedNoSigpipe no_sigpipe;

@@ -47,18 +47,19 @@ def test_benchmarks_produce_a_report(tmp_path):
     (tmp_path / "io.json").write_text(io.stdout)
     assert i["connected"] and i["replies"] > 0 and i["loop_hz"] > 0
 
-    # soak: one simulated day in open water and at the surface, at the model's max_timestep
+    # soak: one simulated day in open water and at the surface, at the glider's and the scene's
+    # timestep limits (0.25 s; 0.05 s at the surface)
     soak = subprocess.run([f"{BIN}/glider-soak-bench", "1", "slocum_paper"], capture_output=True,
                           text=True, check=True, timeout=120)
     k = json.loads(soak.stdout)
     (tmp_path / "soak.json").write_text(soak.stdout)
     runs = {(r["scene"], r["dt"]): r for r in k["runs"]}
-    for scene in ("open water", "surface"):
-        r = runs[(scene, 0.25)]
+    for scene, dt in (("open water", 0.25), ("surface", 0.05)):
+        r = runs[(scene, dt)]
         assert r["ok"] and r["finite"] and r["outcome"] == "ok", r
         assert r["simulated_days"] == pytest.approx(1) and r["peak_rss_mb"] > 1
         assert r["max_depth_m"] > 100  # it flew its yos
-    assert runs[("surface", 0.25)]["min_depth_m"] < 1  # and broke the surface
+    assert runs[("surface", 0.05)]["min_depth_m"] < 1  # and broke the surface
     assert {"flat seabed", "sloped seabed"} <= {s for s, _ in runs}
 
     # the yo drift: K_M0 makes it (a few cm per cycle, up), and the reference drifts alike
