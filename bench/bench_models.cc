@@ -10,15 +10,6 @@
 namespace glider::bench {
 namespace {
 
-std::string Replace(std::string s, const std::string& from, const std::string& to) {
-  const size_t at = s.find(from);
-  if (at == std::string::npos) {
-    std::fprintf(stderr, "bench: '%s' not in the Slocum model\n", from.c_str());
-    std::exit(2);
-  }
-  return s.replace(at, from.size(), to);
-}
-
 std::string WithoutPlugin(std::string xml) {
   const size_t a = xml.find("<extension>"), b = xml.find("</extension>");
   xml.erase(a, b + std::string("</extension>").size() - a);
@@ -28,6 +19,39 @@ std::string WithoutPlugin(std::string xml) {
 }
 
 }  // namespace
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  if (at == std::string::npos) {
+    std::fprintf(stderr, "bench: '%s' not in the Slocum model\n", from.c_str());
+    std::exit(2);
+  }
+  return s.replace(at, from.size(), to);
+}
+
+std::string SlocumXml() {
+  std::ifstream in(RepoPath("models/slocum_paper/slocum_paper.xml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+sim::ModelPtr CompileXml(const std::string& xml) {
+  std::string error;
+  if (!sim::LoadGliderPlugin(&error)) {
+    std::fprintf(stderr, "bench: %s\n", error.c_str());
+    std::exit(2);
+  }
+  char buf[1024] = "";
+  mjSpec* spec = mj_parseXMLString(xml.c_str(), nullptr, buf, sizeof(buf));
+  sim::ModelPtr m(spec ? mj_compile(spec, nullptr) : nullptr);
+  if (!m) {
+    std::fprintf(stderr, "bench: %s\n", spec ? mjs_getError(spec) : buf);
+    std::exit(2);
+  }
+  mj_deleteSpec(spec);
+  return m;
+}
 
 std::string RepoPath(const std::string& relative) {
   return std::string(GLIDER_SOURCE_DIR) + "/" + relative;
@@ -44,15 +68,7 @@ sim::ModelPtr LoadRepoModel(const std::string& relative) {
 }
 
 sim::ModelPtr LoadSlocumVariant(Water water) {
-  std::string error;
-  if (!sim::LoadGliderPlugin(&error)) {
-    std::fprintf(stderr, "bench: %s\n", error.c_str());
-    std::exit(2);
-  }
-  std::ifstream in(RepoPath("models/slocum_paper/slocum_paper.xml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string xml = ss.str();
+  std::string xml = SlocumXml();
   if (water == Water::kPluginNoSensor) {
     xml = Replace(xml, "<plugin name=\"flow\" instance=\"slocum_hydro\"/>", "");
   } else if (water != Water::kPlugin) {
@@ -63,15 +79,7 @@ sim::ModelPtr LoadSlocumVariant(Water water) {
     xml = Replace(xml, "density=\"0\" viscosity=\"0\"", "density=\"1000\" viscosity=\"0.0009\"");
     xml = Replace(xml, "fromto=\"-0.62 0 0 0.62 0 0\"", "fromto=\"-0.62 0 0 0.62 0 0\" fluidshape=\"ellipsoid\"");
   }
-  char buf[1024] = "";
-  mjSpec* spec = mj_parseXMLString(xml.c_str(), nullptr, buf, sizeof(buf));
-  sim::ModelPtr m(spec ? mj_compile(spec, nullptr) : nullptr);
-  if (!m) {
-    std::fprintf(stderr, "bench: %s\n", spec ? mjs_getError(spec) : buf);
-    std::exit(2);
-  }
-  mj_deleteSpec(spec);
-  return m;
+  return CompileXml(xml);
 }
 
 }  // namespace glider::bench

@@ -22,6 +22,12 @@ sim::ModelPtr LoadSlocumVariant(Water water);
 // path of a file in the repository
 std::string RepoPath(const std::string& relative);
 
+// the paper Slocum's MJCF text, and `from` replaced by `to` in a text (exits if it is not there)
+std::string SlocumXml();
+std::string Replace(std::string s, const std::string& from, const std::string& to);
+// compiles MJCF text with the plugin loaded; exits with MuJoCo's message if it does not
+sim::ModelPtr CompileXml(const std::string& xml);
+
 // a model of the repository (path relative to its root), plugin loaded; exits with a message if
 // it does not load
 sim::ModelPtr LoadRepoModel(const std::string& relative);

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,7 +18,6 @@
 #include "bench/bench_models.h"
 #include "reference/zhang_reference.h"
 #include "sim/flight.h"
-#include "sim/plugin_library.h"
 
 namespace glider::bench {
 namespace {
@@ -38,33 +36,9 @@ std::string YoSchedule(int cycles) {
 }
 
 sim::ModelPtr Slocum(bool with_km0) {
-  std::ifstream in(RepoPath("models/slocum_paper/slocum_paper.xml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string xml = ss.str();
-  if (!with_km0) {
-    const std::string from = "<config key=\"K_M0\" value=\"0.28\"/>";
-    const size_t at = xml.find(from);
-    if (at == std::string::npos) {
-      std::fprintf(stderr, "bench: no K_M0 0.28 in the Slocum model\n");
-      std::exit(2);
-    }
-    xml.replace(at, from.size(), "<config key=\"K_M0\" value=\"0\"/>");
-  }
-  std::string error;
-  if (!sim::LoadGliderPlugin(&error)) {
-    std::fprintf(stderr, "bench: %s\n", error.c_str());
-    std::exit(2);
-  }
-  char buf[1024] = "";
-  mjSpec* spec = mj_parseXMLString(xml.c_str(), nullptr, buf, sizeof(buf));
-  sim::ModelPtr m(spec ? mj_compile(spec, nullptr) : nullptr);
-  if (!m) {
-    std::fprintf(stderr, "bench: %s\n", spec ? mjs_getError(spec) : buf);
-    std::exit(2);
-  }
-  mj_deleteSpec(spec);
-  return m;
+  const std::string xml = SlocumXml();
+  return CompileXml(with_km0 ? xml : Replace(xml, "<config key=\"K_M0\" value=\"0.28\"/>",
+                                             "<config key=\"K_M0\" value=\"0\"/>"));
 }
 
 // a flight sampled every `sample` s: time, depth, pitch, vertical speed, m_b, r_rx
