@@ -72,8 +72,9 @@ def soak_section(soak_json):
         return []
     soak = json.load(open(soak_json))
     lines = ["## Soak: long missions in every scene", "",
-             f"{soak['days']:g}-day missions of each glider in each scene it has, at its model's "
-             "`max_timestep` (enforced, as every front end does) and, on the seabeds, also at 0.1 s; "
+             f"{soak['days']:g}-day missions of each glider in each scene it has, at the smaller of "
+             "its glider's `max_timestep` and its scene's `scene_max_timestep` (enforced, as every "
+             "front end does: 0.25 s in open water, 0.1 s on a seabed, 0.05 s at the surface); "
              "each in a process of its own (peak RSS is that process's). Every step is checked: the "
              "flight never fails and no position, velocity or activation (and no logged state, once a "
              "minute) is NaN or infinite. Missions: open water, yos between the dive and climb set "
