@@ -99,7 +99,16 @@ def soak_section(soak_json):
               "flight's check, no state it passed as good was ever NaN, no process crashed). "
               f"Peak RSS {min(r['peak_rss_mb'] for r in runs):.1f} to "
               f"{max(r['peak_rss_mb'] for r in runs):.1f} MB; resident memory grows by at most "
-              f"{growth} kB from the end of the first simulated day to the end of a full run."]
+              f"{growth} kB from the end of the first simulated day to the end of a full run.",
+              "",
+              "Why runs end early (as last measured): on the seabeds the calibrated Slocum and the "
+              "Seaglider lie on the bed and lift off at a few cm/s while the pitch autopilot holds "
+              "the dive pitch, and the autopilot drives a growing pitch oscillation into a tumble "
+              "(with the battery moved open loop the calibrated Slocum's seabed yos held 11 hours at "
+              "0.1 s: `models/scenes/README.md`); on the slope the mission has no heading control, "
+              "so the paper's Slocum follows the slope down to its crush depth. The calibrated "
+              "Slocum's surface run is not explained yet: a surface yo of the same set points flown "
+              "by glider-run at 0.05 s, with and without the autopilot, held 7 hours."]
     lines.append("")
     return lines
 
