@@ -217,13 +217,16 @@ bool Flight::Reset(std::string* error) {
   }
   pitch_.Reset();
   if (!GuardedForward(m_, d_, error)) return false;
-  CacheSensedBuoyancy();
+  CacheSensedBuoyancy(BladderActivation());
   return true;
 }
 
-void Flight::CacheSensedBuoyancy() {
-  // the sensors were just computed at the current state, with the current bladder activation
-  act_at_forward_ = glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
+double Flight::BladderActivation() const {
+  return glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
+}
+
+void Flight::CacheSensedBuoyancy(double act) {
+  act_at_forward_ = act;
   mb_at_zero_ = NetBuoyancyAtZeroBladder();
   density_at_forward_ = LocalDensity();
 }
@@ -277,7 +280,7 @@ bool Flight::Step(std::string* error) {
     return false;
   }
   ApplySchedule();
-  const double act_before = glider_.bladder >= 0 ? d_->act[m_->actuator_actadr[glider_.bladder]] : 0;
+  const double act_before = BladderActivation();
   const int bad_before = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                          d_->warning[mjWARN_BADQPOS].number;
   const double t = d_->time;
@@ -308,9 +311,7 @@ bool Flight::Step(std::string* error) {
     return false;
   }
   // the step's forward pass sensed the state it started from, with the activation it had then
-  act_at_forward_ = act_before;
-  mb_at_zero_ = NetBuoyancyAtZeroBladder();
-  density_at_forward_ = LocalDensity();
+  CacheSensedBuoyancy(act_before);
   const double depth = -d_->qpos[m_->jnt_qposadr[m_->body_jntadr[glider_.hull]] + 2];
   if (depth > glider_.crush_depth) {
     char buf[200];

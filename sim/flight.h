@@ -78,7 +78,9 @@ class Flight {
   std::optional<Schedule> schedule_;
   FlightOptions options_;
   PitchController pitch_;
-  void CacheSensedBuoyancy();   // mb_at_zero_ and the density from sensors just computed
+  double BladderActivation() const;  // the bladder's activation now, L (0 without one)
+  // mb_at_zero_ and the density from the sensors, computed with the bladder at `act`
+  void CacheSensedBuoyancy(double act);
   double mb_at_zero_ = 0;       // net buoyancy with the bladder at zero, kg
   double density_at_forward_ = 1025;  // water density at the CB then, kg/m^3
   double act_at_forward_ = 0;   // bladder activation when the step's sensors were computed, L
