@@ -10,12 +10,14 @@
 namespace glider::sim {
 namespace {
 
-// the guard active on this thread, if any: where an error jumps back to and what it said
+// the guard active on this thread, if any: where an error jumps back to
 struct Guard {
   std::jmp_buf jump;
-  char message[1100];
 };
 thread_local Guard* active_guard = nullptr;
+// what the error said; outside the guarded frame, whose locals a long jump leaves indeterminate
+// if they changed after setjmp
+thread_local char guard_message[1100];
 
 std::atomic<int> caught{0};
 mjfLogHandler previous_handler = nullptr;
@@ -23,14 +25,13 @@ char program_name[64] = "";
 
 void Handler(const mjLogMessage* msg) {
   if (msg->level == mjLOG_ERROR && active_guard) {
-    Guard* g = active_guard;
     if (msg->func) {
-      std::snprintf(g->message, sizeof(g->message), "%s: %s", msg->func, msg->subject);
+      std::snprintf(guard_message, sizeof(guard_message), "%s: %s", msg->func, msg->subject);
     } else {
-      std::snprintf(g->message, sizeof(g->message), "%s", msg->subject);
+      std::snprintf(guard_message, sizeof(guard_message), "%s", msg->subject);
     }
     ++caught;
-    std::longjmp(g->jump, 1);
+    std::longjmp(active_guard->jump, 1);
   }
   // a program that set MuJoCo's legacy hooks (a test fixture, say) still gets its messages
   if (msg->level == mjLOG_WARNING && mju_user_warning) {
@@ -59,7 +60,7 @@ void Handler(const mjLogMessage* msg) {
 bool Run(void (*fn)(void*), void* arg, mjData* d, char* message, size_t size) {
   InstallMujocoMessages();
   Guard guard;
-  guard.message[0] = '\0';
+  guard_message[0] = '\0';
   Guard* const outer = active_guard;
   const size_t pstack = d ? d->pstack : 0;
   const size_t pbase = d ? d->pbase : 0;
@@ -75,7 +76,7 @@ bool Run(void (*fn)(void*), void* arg, mjData* d, char* message, size_t size) {
     d->pstack = pstack;
     d->pbase = pbase;
   }
-  std::snprintf(message, size, "%s", guard.message);
+  std::snprintf(message, size, "%s", guard_message);
   return false;
 }
 
