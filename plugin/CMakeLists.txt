@@ -8,6 +8,7 @@ add_library(glider_physics STATIC
   physics/water_column.cc
   physics/hull_immersion.cc
   physics/rudder.cc
+  physics/cross_flow.cc
   physics/seaglider_forces.cc)
 target_include_directories(glider_physics PUBLIC "${CMAKE_SOURCE_DIR}")
 target_link_libraries(glider_physics PUBLIC Eigen3::Eigen)

@@ -3,6 +3,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(glider_reference STATIC
   zhang_reference.cc
+  high_incidence.cc
   steady_glide.cc)
 # users include "reference/zhang_reference.h" relative to the project root
 get_filename_component(GLIDER_REFERENCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)

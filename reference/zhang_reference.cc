@@ -196,13 +196,8 @@ State derivative(const Params& p, const State& x, const Inputs& u, const Vec3& v
   // gravity minus buoyancy: net weight at the CB, moment of the offset masses about the CB
   const Vec3 r_r = movable_mass_position(p, u.r_rx, u.gamma);
   const Vec3 first_moment = p.m_s * p.r_s + p.m_r * r_r;
-  HydroLoads hydro = hydro_force_moment(p, V_r, x.Omega);
-  if (p.rudder_area > 0) {
-    const Vec3 fin(0, -0.5 * p.rho * p.rudder_area * p.rudder_lift_slope * u.rudder *
-                          V_r.squaredNorm(), 0);
-    hydro.force += fin;
-    hydro.moment += p.rudder_position.cross(fin);
-  }
+  HydroLoads hydro;
+  flow_wrench(p, V_r, x.Omega, u.rudder, &hydro.force, &hydro.moment);
 
   Vec6 rhs;
   rhs.head<3>() = P.cross(x.Omega) + u.m_b * p.g * k_body + hydro.force;

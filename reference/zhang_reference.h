@@ -12,6 +12,8 @@
 
 #include <Eigen/Dense>
 
+#include "reference/high_incidence.h"
+
 namespace glider::reference {
 
 // fixed-size Eigen shorthands used throughout the reference model
@@ -23,6 +25,19 @@ using Vec12 = Eigen::Matrix<double, 12, 1>;
 
 // diagonal 3x3 matrix from its three entries
 Mat3 diag3(double a, double b, double c);
+
+// the Slocum's shape as its models give it
+inline Shape SlocumShape() {
+  Shape s;
+  s.hull_length = 1.45;
+  s.hull_radius = 0.107;
+  s.wing_area = 0.1;
+  s.wing_span = 0.8367;
+  s.wing_position = Eigen::Vector3d(-0.18, 0, 0);
+  s.fin_area = 0.015;
+  s.fin_position = Eigen::Vector3d(-0.72, 0, -0.13);
+  return s;
+}
 
 // glider parameters; defaults are the paper's "Slocum" set (PARAMETERS.md section 1) with the
 // two project decisions noted on R_r and I_r0
@@ -60,7 +75,10 @@ struct Params {
   double rudder_area = 0.0;         // m^2
   double rudder_lift_slope = 0.0;   // 1/rad
   Vec3 rudder_position{0, 0, 0};    // FRD, m
-  double rho = 1000.0;              // water density for the rudder, kg/m^3  // gravitational acceleration, m/s^2
+  double rho = 1000.0;              // water density for the rudder, kg/m^3
+  // the shape for the high-incidence extension: the paper Slocum's (its model's hull
+  // cylinder, fin and Merckelbach's wing planform); a zero hull_length turns it off
+  Shape shape = SlocumShape();  // gravitational acceleration, m/s^2
 };
 
 // prescribed control inputs at one instant

@@ -176,6 +176,22 @@ Eigen::VectorXd ExpectedPassive(const mjModel* m, mjData* d, const sim::GliderMo
   model.zhang.K_M0 = 0.28; model.zhang.K_M = 0; model.zhang.K_q = -60; model.zhang.K_MY = 100;
   model.zhang.K_r = -20;
   model.M_residual = p->residual_added_mass();
+  // the model's shape for the high-incidence law, and its rudder (at zero here)
+  physics::CrossFlowGeometry shape;
+  shape.hull_length = 1.45;
+  shape.hull_radius = 0.107;
+  shape.wing_area = 0.1;
+  shape.wing_span = 0.8367;
+  shape.wing_position = Vec3(-0.18, 0, 0);
+  shape.fin_area = 0.015;
+  shape.fin_position = Vec3(-0.72, 0, -0.13);
+  model.cross_flow = physics::MakeCrossFlowBody(shape, model.zhang, 15 * M_PI / 180,
+                                                30 * M_PI / 180);
+  model.has_rudder = true;
+  model.rudder.area = 0.015;
+  model.rudder.lift_slope = 2.09;
+  model.rudder.position = Vec3(-0.72, 0, -0.13);
+  motion.density = 1000;
   const physics::HullWrench w = physics::ComputeHullWrench(model, motion);
   const double volume = 0.057 + 1e-3 * d->act[m->actuator_actadr[g.bladder]];
   Vec3 f = R_WS * physics::FrdToFlu(w.body.force) +

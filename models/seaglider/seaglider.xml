@@ -23,6 +23,11 @@
         <config key="added_mass_body" value="added_mass"/>
         <config key="hull_length" value="1.8"/>
         <config key="hull_radius" value="0.15"/>
+        <!-- the wings for the cross-flow law at high incidence: about 1 m span and 0.1 m^2
+             (assumption, README "High incidence"), at the wings' place -->
+        <config key="wing_area" value="0.1"/>
+        <config key="wing_span" value="1.0"/>
+        <config key="wing_position" value="-0.1 0 0"/>
         <config key="force_model" value="seaglider"/>
         <config key="hd_a" value="3.836e-3"/>
         <config key="hd_b" value="1.0078e-2"/>

@@ -15,6 +15,13 @@
       <instance name="seawing_hydro">
         <!-- displaced mass m = 65.28 kg at 1000 kg/m^3 -->
         <config key="volume" value="0.06528"/>
+        <!-- the hull's cylinder and wings for the cross-flow law at high incidence: the visual
+             geometry's hull and a 1.2 m, 0.1 m^2 wing (assumptions, README "High incidence") -->
+        <config key="hull_length" value="1.82"/>
+        <config key="hull_radius" value="0.11"/>
+        <config key="wing_area" value="0.1"/>
+        <config key="wing_span" value="1.2"/>
+        <config key="wing_position" value="-0.05 0 0"/>
         <config key="water_density" value="1000"/>
         <config key="cb_site" value="cb"/>
         <config key="bladder_actuator" value="bladder"/>

@@ -23,6 +23,11 @@
         <!-- the hull's cylinder for floating at a sea surface (scenes with one) -->
         <config key="hull_length" value="1.45"/>
         <config key="hull_radius" value="0.107"/>
+        <!-- the wings for the cross-flow law at high incidence: Merckelbach et al. 2019's
+             planform, S = 0.1 m^2 and aspect ratio 7 (span sqrt(7 S)), at the wings' place -->
+        <config key="wing_area" value="0.1"/>
+        <config key="wing_span" value="0.8367"/>
+        <config key="wing_position" value="-0.18 0 0"/>
         <!-- the rudder: the paper's fin area; lift slope of a fin of aspect ratio 1.5 (README) -->
         <config key="rudder_joint" value="rudder_hinge"/>
         <config key="rudder_area" value="0.015"/>

@@ -72,6 +72,14 @@ const std::vector<ConfigKey>& HydroConfigKeys() {
       {"rudder_lift_slope", "1/rad", "lift coefficient slope of the fin", false},
       {"rudder_position", "m", "fin centre of pressure in the body frame, FRD (3 numbers)",
        false},
+      {"wing_area", "m^2", "planform area of both wings, for the cross-flow law at high "
+                           "incidence (optional)", false},
+      {"wing_span", "m", "wing span tip to tip (with wing_area)", false},
+      {"wing_position", "m", "the wings' centre of pressure in the body frame, FRD (3 numbers, "
+                             "with wing_area)", false},
+      {"fit_incidence", "deg", "incidence up to which the K-form acts alone (default 15)", false},
+      {"full_incidence", "deg", "incidence from which the cross-flow law acts alone (default "
+                                "30); in between the two blend smoothly", false},
       {"M_A", "kg", "added mass, surge sway heave (3 numbers)", true},
       {"I_A", "kg m^2", "added inertia, roll pitch yaw (3 numbers)", true},
       {"N_vdot", "kg m", "added-mass coupling C_A(3,2)", true},
@@ -291,6 +299,51 @@ std::optional<HydroConfig> HydroConfig::FromModel(const mjModel* m, int instance
     if (!(c.rudder.lift_slope > 0 && c.rudder.lift_slope < 2 * M_PI + 1e-9)) {
       return fail("rudder_lift_slope", "must be in (0, 2 pi] per rad (thin-airfoil limit)");
     }
+  }
+
+  // the cross-flow law at high incidence needs the hull's cylinder; wings and fin add to it
+  c.cross_flow.hull_length = c.shape.length;
+  c.cross_flow.hull_radius = c.shape.radius;
+  if (!get("wing_area").empty()) {
+    if (!numbers("wing_area", 1, &c.cross_flow.wing_area, true, &why)) {
+      return fail("wing_area", why);
+    }
+    if (!(c.cross_flow.wing_area > 0 && c.cross_flow.wing_area <= 10)) {
+      return fail("wing_area", "must be in (0, 10] m^2");
+    }
+    if (!numbers("wing_span", 1, &c.cross_flow.wing_span, true, &why)) {
+      return fail("wing_span", why);
+    }
+    if (!(c.cross_flow.wing_span > 0 && c.cross_flow.wing_span <= 20)) {
+      return fail("wing_span", "must be in (0, 20] m");
+    }
+    if (!numbers("wing_position", 3, c.cross_flow.wing_position.data(), true, &why)) {
+      return fail("wing_position", why);
+    }
+  } else if (!get("wing_span").empty() || !get("wing_position").empty()) {
+    return fail(get("wing_span").empty() ? "wing_position" : "wing_span",
+                "needs wing_area");
+  }
+  if (!c.rudder_joint.empty()) {
+    c.cross_flow.fin_area = c.rudder.area;
+    c.cross_flow.fin_position = c.rudder.position;
+  }
+  if (!numbers("fit_incidence", 1, &c.fit_incidence_deg, false, &why)) {
+    return fail("fit_incidence", why);
+  }
+  if (!numbers("full_incidence", 1, &c.full_incidence_deg, false, &why)) {
+    return fail("full_incidence", why);
+  }
+  if (!(c.fit_incidence_deg > 0 && c.fit_incidence_deg < 90)) {
+    return fail("fit_incidence", "must be in (0, 90) deg");
+  }
+  if (!(c.full_incidence_deg > c.fit_incidence_deg && c.full_incidence_deg <= 90)) {
+    return fail("full_incidence", "must be above fit_incidence and at most 90 deg");
+  }
+  const bool has_cross_flow = c.shape.length > 0;
+  if (!has_cross_flow && !get("wing_area").empty()) {
+    return fail("wing_area", "the cross-flow law needs the hull: give hull_length and "
+                             "hull_radius too");
   }
 
   c.cb_site = get("cb_site");

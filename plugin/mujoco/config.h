@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "plugin/physics/added_mass.h"
+#include "plugin/physics/cross_flow.h"
 #include "plugin/physics/hull_wrench.h"
 #include "plugin/physics/hull_immersion.h"
 #include "plugin/physics/rudder.h"
@@ -51,6 +52,9 @@ struct HydroConfig {
   double crush_depth = kDeepestOcean;  // deeper than this the hull implodes, m
   std::string rudder_joint;          // hinge whose angle is the rudder deflection; "": none
   ::glider::physics::Rudder rudder;  // its fin
+  ::glider::physics::CrossFlowGeometry cross_flow;  // hull, wings and fin for high incidence
+  double fit_incidence_deg = 15;   // the K-form alone up to this incidence
+  double full_incidence_deg = 30;  // the cross-flow law alone from this one
 
   // parses and validates; on failure returns nullopt and a message naming the key and why
   static std::optional<HydroConfig> FromModel(const mjModel* m, int instance, std::string* error);

@@ -54,6 +54,28 @@ std::unique_ptr<HydroPlugin> HydroPlugin::Create(const mjModel* m, int instance,
   p->model_.zhang = config->zhang;
   p->model_.lift_drag = config->lift_drag;
   p->model_.seaglider = config->seaglider;
+  if (config->cross_flow.hull_length > 0) {
+    // the K-form's slopes; the Seaglider law's drag at zero incidence (not quadratic in speed:
+    // matched at a typical 0.3 m/s) and its lift slope in K-form
+    ::glider::physics::ZhangCoefficients k = config->zhang;
+    if (config->lift_drag == ::glider::physics::LiftDragLaw::kSeaglider) {
+      constexpr double kSpeed = 0.3, kDeg = 180 / M_PI;
+      double lift, drag;
+      ::glider::physics::SeagliderLiftDrag(config->seaglider, config->density,
+                                           ::glider::physics::MakeFlowAngles(kSpeed, 0, 0),
+                                           &lift, &drag);
+      const double l2 = config->seaglider.length * config->seaglider.length;
+      k.K_D0 = drag / (kSpeed * kSpeed);
+      k.K_L0 = 0;
+      k.K_alpha = config->seaglider.hd_a * 0.5 * config->density * l2 * kDeg;
+    }
+    constexpr double kRad = M_PI / 180;
+    p->model_.cross_flow = ::glider::physics::MakeCrossFlowBody(
+        config->cross_flow, k, config->fit_incidence_deg * kRad,
+        config->full_incidence_deg * kRad);
+  }
+  p->model_.has_rudder = !config->rudder_joint.empty();
+  p->model_.rudder = config->rudder;
 
   // the hull: the body carrying this instance, which must be a free body
   p->body_ = FindHullBody(m, instance);
@@ -244,7 +266,13 @@ HydroPlugin::Kinematics HydroPlugin::ReadKinematics(const mjModel* m, const mjDa
   auto to_frd = [&](const Vec3& w) { return FluToFrdVec(k.R_WS.transpose() * w); };
   k.motion.V = to_frd(v_WS);
   k.motion.Omega = to_frd(omega_W);
-  k.motion.v_c = to_frd(Eigen::Map<const Vec3>(m->opt.wind));
+  const Eigen::Map<const Vec3> wind(m->opt.wind);
+  k.motion.v_c = to_frd(wind);
+  if (state && state[kVelValid] == 1 && m->opt.timestep > 0) {
+    // the water's acceleration: the change of the current since the last step
+    k.a_c_W = (wind - Eigen::Map<const Vec3>(state + kWind)) / m->opt.timestep;
+    k.motion.a_c = to_frd(k.a_c_W);
+  }
   if (state) {
     // lagged acceleration of the CB point from that of the hull origin
     const Vec3 omega_dot_W = R_WB * Eigen::Map<const Vec3>(state + kAngularAccel);
@@ -280,31 +308,33 @@ void HydroPlugin::ComputePassive(const mjModel* m, mjData* d, int instance) {
   const double f = h.immersion.fraction;
   k.motion.density = h.density;
 
+  if (rudder_qpos_ >= 0) k.motion.rudder = d->qpos[rudder_qpos_];
+
   // the water acts on the submerged share; out of it only the welded share's inertia is left,
   // which the residual then cancels
+  const ::glider::physics::FlowResult flow = ::glider::physics::FlowWrench(model_, k.motion);
   ::glider::physics::HullWrench w;
-  if (f == 1) {
-    w = ::glider::physics::ComputeHullWrench(model_, k.motion);
-  } else {
-    ::glider::physics::HullModel partial = model_;
-    partial.M_residual = f * M_added_ - M_welded_;
-    w = ::glider::physics::ComputeHullWrench(partial, k.motion);
-    // scale the flow forces (not the residual's inertia) by the submerged share
-    const ::glider::physics::Wrench flow =
-        ::glider::physics::FlowWrench(model_, w.flow, k.motion.Omega, k.motion.density);
-    w.body.force -= (1 - f) * flow.force;
-    w.body.moment -= (1 - f) * flow.moment;
-  }
-
-  if (rudder_qpos_ >= 0) {
-    w.body += ::glider::physics::RudderWrench(config_.rudder, d->qpos[rudder_qpos_],
-                                              f * h.density, w.flow.speed);
+  w.flow = flow.flow;
+  w.body.force = f * flow.body.force;
+  w.body.moment = f * flow.body.moment;
+  w.body += ::glider::physics::ResidualAddedMassWrench(
+      f == 1 ? model_.M_residual : Mat6(f * M_added_ - M_welded_), k.motion);
+  // an accelerating current pushes the welded share along (the residual's share is in the
+  // residual's relative acceleration above)
+  {
+    ::glider::physics::Vec6 a_c;
+    a_c << k.motion.a_c, Vec3::Zero();
+    const ::glider::physics::Vec6 push = M_welded_ * a_c;
+    w.body.force += push.head<3>();
+    w.body.moment += push.tail<3>();
   }
 
   // body FRD -> world, then buoyancy at the submerged centroid
   const Mat3 R_W_frd = k.R_WS * kFluFrd;
+  // buoyancy, and in an accelerating current the pressure gradient that drives it (Froude-
+  // Krylov): both are the displaced water's weight in the water's own apparent gravity
   const Vec3 buoyancy = ::glider::physics::BuoyancyForce(h.density, f * h.volume,
-                                                         VecFrom(m->opt.gravity));
+                                                         VecFrom(m->opt.gravity) - k.a_c_W);
   const Vec3 f_W = R_W_frd * w.body.force + buoyancy;
   const Vec3 t_W = R_W_frd * w.body.moment + (h.immersion.centroid_W - k.p_WS).cross(buoyancy);
 
@@ -365,6 +395,7 @@ void HydroPlugin::Advance(const mjModel* m, mjData* d, int instance) const {
     state[kAccel + i] = a;
     state[kVel + i] = qvel[i];
   }
+  for (int i = 0; i < 3; ++i) state[kWind + i] = m->opt.wind[i];
   state[kVelValid] = 1;
   if (!finite) Reset(state);
 }

@@ -35,7 +35,9 @@ class HydroPlugin {
     kVel = 6,         // velocity of the hull origin after the last step, world (3)
     kAngularVel = 9,  // angular velocity after the last step, hull axes (3)
     kVelValid = 12,   // 1 once kVel/kAngularVel hold a step's result
-    kStateSize = 13
+    kWind = 13,       // opt.wind after the last step, world (3): its change is the water's
+                      // acceleration
+    kStateSize = 16
   };
 
   // builds the instance from its config; null with a message in *error when misconfigured
@@ -72,6 +74,7 @@ class HydroPlugin {
     ::glider::physics::Mat3 R_WS;       // site axes (FLU) in world ENU
     ::glider::physics::Vec3 p_WS;       // CB position, world
     ::glider::physics::HullMotion motion;  // FRD quantities
+    ::glider::physics::Vec3 a_c_W = ::glider::physics::Vec3::Zero();  // water's acceleration
   };
   HydroPlugin() = default;
   // the motion (without the lagged acceleration unless `state` is given)

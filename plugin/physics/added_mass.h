@@ -35,8 +35,8 @@ Wrench AddedMassVelocityWrench(const Mat6& M, const Vec3& V_r, const Vec3& Omega
 // acceleration-dependent added-mass wrench -M [V_r_dot; Omega_dot]
 Wrench AddedMassAccelerationWrench(const Mat6& M, const Vec3& V_r_dot, const Vec3& Omega_dot);
 
-// body-frame derivative of V_r from the inertial acceleration a (expressed in the body frame),
-// for a current that is uniform and constant: V_r_dot = a - Omega x V_r
+// body-frame derivative of V_r in a uniform current, from the hull's inertial acceleration less
+// the water's (a_body, expressed in the body frame): V_r_dot = a_body - Omega x V_r
 inline Vec3 RelativeAccelerationBody(const Vec3& a_body, const Vec3& Omega, const Vec3& V_r) {
   return a_body - Omega.cross(V_r);
 }

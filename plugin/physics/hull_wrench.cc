@@ -1,28 +1,67 @@
 #include "plugin/physics/hull_wrench.h"
 
 namespace glider::physics {
+namespace {
 
-Wrench FlowWrench(const HullModel& model, const FlowAngles& flow, const Vec3& Omega,
-                  double density) {
-  Wrench w = ZhangFlowFrame(model.zhang, flow, Omega);
+// the K-form (or the Seaglider law) with the rudder's linear lift
+Wrench FittedWrench(const HullModel& model, const FlowAngles& flow, const HullMotion& m) {
+  Wrench w = ZhangFlowFrame(model.zhang, flow, m.Omega);
   if (model.lift_drag == LiftDragLaw::kSeaglider) {
     double lift, drag;
-    SeagliderLiftDrag(model.seaglider, density, flow, &lift, &drag);
+    SeagliderLiftDrag(model.seaglider, m.density, flow, &lift, &drag);
     w.force.x() = -drag;
     w.force.z() = -lift;
   }
   const Mat3 R_BC = RotationBC(flow);
-  return {R_BC * w.force, R_BC * w.moment};
+  Wrench body{R_BC * w.force, R_BC * w.moment};
+  if (model.has_rudder) body += RudderWrench(model.rudder, m.rudder, m.density, flow.speed);
+  return body;
+}
+
+}  // namespace
+
+FlowResult FlowWrench(const HullModel& model, const HullMotion& m) {
+  FlowResult out;
+  const Vec3 V_r = m.V - m.v_c;
+  out.flow = FlowAnglesOf(V_r);
+  out.zhang_share = ZhangShare(model.cross_flow, Incidence(V_r));
+  if (out.zhang_share > 0) {
+    out.body = FittedWrench(model, out.flow, m);
+    out.body.force *= out.zhang_share;
+    out.body.moment *= out.zhang_share;
+  }
+  if (out.zhang_share < 1) {
+    const Wrench c = HighIncidenceWrench(model.cross_flow, V_r, m.Omega, m.density, m.rudder);
+    out.body.force += (1 - out.zhang_share) * c.force;
+    out.body.moment += (1 - out.zhang_share) * c.moment;
+  }
+  // the K-form's rate damping in body axes, as blended (its sideslip and alpha terms are not
+  // damping, so they are left out)
+  ZhangCoefficients rates;
+  rates.K_p = model.zhang.K_p;
+  rates.K_q = model.zhang.K_q;
+  rates.K_r = model.zhang.K_r;
+  const Vec3 k_damping = out.zhang_share * (RotationBC(out.flow) *
+                                            ZhangFlowFrame(rates, out.flow, m.Omega).moment);
+  out.body.moment += RotationDampingFloor(model.cross_flow, m.Omega, m.density, k_damping);
+  return out;
+}
+
+Wrench ResidualAddedMassWrench(const Mat6& M_residual, const HullMotion& m) {
+  const Vec3 V_r = m.V - m.v_c;
+  Wrench w = AddedMassVelocityWrench(M_residual, V_r, m.Omega);
+  // the body-frame rate of V_r: the hull's acceleration less the water's
+  const Vec3 V_r_dot = RelativeAccelerationBody(m.a - m.a_c, m.Omega, V_r);
+  w += AddedMassAccelerationWrench(M_residual, V_r_dot, m.Omega_dot);
+  return w;
 }
 
 HullWrench ComputeHullWrench(const HullModel& model, const HullMotion& m) {
+  const FlowResult f = FlowWrench(model, m);
   HullWrench out;
-  const Vec3 V_r = m.V - m.v_c;
-  out.flow = FlowAnglesOf(V_r);
-  out.body = FlowWrench(model, out.flow, m.Omega, m.density);
-  out.body += AddedMassVelocityWrench(model.M_residual, V_r, m.Omega);
-  const Vec3 V_r_dot = RelativeAccelerationBody(m.a, m.Omega, V_r);
-  out.body += AddedMassAccelerationWrench(model.M_residual, V_r_dot, m.Omega_dot);
+  out.flow = f.flow;
+  out.body = f.body;
+  out.body += ResidualAddedMassWrench(model.M_residual, m);
   return out;
 }
 

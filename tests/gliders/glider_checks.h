@@ -87,6 +87,30 @@ inline reference::Params ParamsFromModel(const mjModel* m, const sim::GliderMode
   p.K_MY = ConfigNumber(m, g.instance, "K_MY");
   p.K_r = ConfigNumber(m, g.instance, "K_r");
   p.g = -m->opt.gravity[2];
+  const std::vector<double> rho = ConfigNumbers(m, g.instance, "water_density");
+  p.rho = rho.size() == 1 ? rho[0] : 1025;
+  // the high-incidence shape; without a hull cylinder the extension is off
+  reference::Shape shape;
+  const std::vector<double> length = ConfigNumbers(m, g.instance, "hull_length");
+  const std::vector<double> radius = ConfigNumbers(m, g.instance, "hull_radius");
+  if (length.size() == 1 && radius.size() == 1) {
+    shape.hull_length = length[0];
+    shape.hull_radius = radius[0];
+    const std::vector<double> area = ConfigNumbers(m, g.instance, "wing_area");
+    if (area.size() == 1) {
+      shape.wing_area = area[0];
+      shape.wing_span = ConfigNumber(m, g.instance, "wing_span");
+      const std::vector<double> at = ConfigNumbers(m, g.instance, "wing_position");
+      if (at.size() == 3) shape.wing_position = reference::Vec3(at[0], at[1], at[2]);
+    }
+    const std::vector<double> fin = ConfigNumbers(m, g.instance, "rudder_area");
+    const std::vector<double> fin_at = ConfigNumbers(m, g.instance, "rudder_position");
+    if (fin.size() == 1 && fin_at.size() == 3) {
+      shape.fin_area = fin[0];
+      shape.fin_position = reference::Vec3(fin_at[0], fin_at[1], fin_at[2]);
+    }
+  }
+  p.shape = shape;
   return p;
 }
 

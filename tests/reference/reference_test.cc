@@ -403,7 +403,8 @@ TEST(Dynamics, DerivativeSatisfiesMomentumBalance) {
   c_a(2, 1) = p.N_vdot;
   const Vec3 P_a = p.M_A.cwiseProduct(vr) + c_a * x.Omega;
   const Vec3 Pi_a = c_a.transpose() * vr + p.I_A.cwiseProduct(x.Omega);
-  const HydroLoads h = hydro_force_moment(p, vr, x.Omega);
+  HydroLoads h;
+  flow_wrench(p, vr, x.Omega, u.rudder, &h.force, &h.moment);
   // momentum rates implied by the derivative
   const Vec3 vr_dot = d.V + x.Omega.cross(vc);
   const Vec3 P_dot = mv * d.V + d.Omega.cross(first) + p.M_A.cwiseProduct(vr_dot) +
@@ -511,6 +512,9 @@ struct Transient {
   double t_end = 20.0;
 
   Transient() {
+    // the orders need smooth equations: the high-incidence blend is only C1 (its floor on the
+    // rate damping and u |u| have kinks), so the K-form alone
+    p.shape.hull_length = 0;
     x0.euler = Vec3(0.05, -0.3, 0.2);
     x0.V = Vec3(0.5, 0.02, 0.05);
     x0.Omega = Vec3(0.01, 0.02, -0.01);
