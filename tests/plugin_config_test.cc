@@ -135,8 +135,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "config key 'hd_a': missing (required)"},
         BadConfig{"<config key=\"rudder_area\" value=\"0.015\"/>", "",
                   "config key 'rudder_area': missing (required)"},
-        BadConfig{"<config key=\"K_r\" value=\"-20\"/>",
-                  "<config key=\"K_r\" value=\"-20\"/><config key=\"K_x\" value=\"1\"/>", "K_x"}));
+        BadConfig{"<config key=\"K_r\" value=\"-24.6\"/>",
+                  "<config key=\"K_r\" value=\"-24.6\"/><config key=\"K_x\" value=\"1\"/>", "K_x"}));
 
 TEST(PluginDocs, ReadmeDocumentsEveryConfigKey) {
   const std::string readme = ReadFile(SourcePath("plugin/README.md"));
@@ -171,10 +171,10 @@ Eigen::VectorXd ExpectedPassive(const mjModel* m, mjData* d, const sim::GliderMo
   const auto* p = reinterpret_cast<const mujoco::plugin::glider::HydroPlugin*>(
       d->plugin_data[g.instance]);
   physics::HullModel model;
-  model.zhang.K_D0 = 2; model.zhang.K_D = 45; model.zhang.K_beta = -20; model.zhang.K_L0 = 0;
-  model.zhang.K_alpha = 135; model.zhang.K_MR = -60; model.zhang.K_p = -20;
-  model.zhang.K_M0 = 0.28; model.zhang.K_M = 0; model.zhang.K_q = -60; model.zhang.K_MY = 100;
-  model.zhang.K_r = -20;
+  model.zhang.K_D0 = 2; model.zhang.K_D = 45; model.zhang.K_beta = -43.2; model.zhang.K_L0 = 0;
+  model.zhang.K_alpha = 135; model.zhang.K_MR = -5.07; model.zhang.K_p = -33.8;
+  model.zhang.K_M0 = 0.28; model.zhang.K_M = 0; model.zhang.K_q = -60; model.zhang.K_MY = 78;
+  model.zhang.K_r = -24.6;
   model.M_residual = p->residual_added_mass();
   // the model's shape for the high-incidence law, and its rudder (at zero here)
   physics::CrossFlowGeometry shape;

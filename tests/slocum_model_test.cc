@@ -137,7 +137,7 @@ TEST_F(SlocumTest, UniformCurrentShiftsOnlyTheGroundVelocity) {
 TEST_F(SlocumTest, RudderTurnMatchesTheRudderModel) {
   // the -35 deg dive, then half a degree of rudder with the pitch autopilot holding pitch (the
   // paper's Slocum banks steeply for a little rudder: its centre of mass is 5 mm under the CB)
-  const double delta = 0.5 * kDeg;
+  const double delta = 5 * kDeg;
   Hold(-35 * kDeg, 0.27, 300);
   sim::PitchController pitch;
   const double dt = m_->opt.timestep;
@@ -163,6 +163,12 @@ TEST_F(SlocumTest, RudderTurnMatchesTheRudderModel) {
   p.rudder_lift_slope = 2.09;
   p.rudder_position = reference::Vec3(-0.72, 0, -0.13);
   p.rho = 1000;
+  // the model's lateral build-up (models/slocum_paper/README.md, "Turning")
+  p.K_beta = -43.2;
+  p.K_MR = -5.07;
+  p.K_p = -33.8;
+  p.K_MY = 78;
+  p.K_r = -24.6;
   reference::Inputs in;
   in.r_rx = b.rrx_m;
   in.m_b = 0.27;

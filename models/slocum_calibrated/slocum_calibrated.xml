@@ -45,17 +45,18 @@
         <config key="K_D0" value="7.7"/>
         <config key="K_D" value="538"/>
         <config key="K_alpha" value="386"/>
-        <!-- the rest: the paper's Table 2 (no sea-data source gives others), except the sign of
-             K_beta: the paper's +20 pushes the glider further into a sideslip (README) -->
+        <!-- K_L0, K_M0, K_M, K_q: the paper's Table 2 (no sea-data source gives others) -->
         <config key="K_L0" value="0"/>
-        <config key="K_beta" value="-20"/>
-        <config key="K_MR" value="-60"/>
-        <config key="K_p" value="-20"/>
+        <!-- K_beta, K_MR, K_p, K_MY, K_r: a component build-up of hull, wings and fin, K_MY
+             fitted to the comet Slocum's recorded turns (README, "Turning") -->
+        <config key="K_beta" value="-44.2"/>
+        <config key="K_MR" value="-5.2"/>
+        <config key="K_p" value="-34.6"/>
         <config key="K_M0" value="0.28"/>
         <config key="K_M" value="0"/>
         <config key="K_q" value="-60"/>
-        <config key="K_MY" value="100"/>
-        <config key="K_r" value="-20"/>
+        <config key="K_MY" value="80"/>
+        <config key="K_r" value="-25.2"/>
       </instance>
     </plugin>
   </extension>

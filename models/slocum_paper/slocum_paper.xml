@@ -41,17 +41,19 @@
         <config key="Z_qdot" value="3.61"/>
         <config key="K_D0" value="2"/>
         <config key="K_D" value="45"/>
-        <!-- the paper prints +20: see README, "Deviations" -->
-        <config key="K_beta" value="-20"/>
+        <!-- K_beta, K_MR, K_p, K_MY, K_r (the paper's Table 2 values spin the glider with any
+             rudder): a component build-up of hull, wings and fin, K_MY fitted to the comet
+             Slocum's recorded turns (README, "Turning") -->
+        <config key="K_beta" value="-43.2"/>
         <config key="K_L0" value="0"/>
         <config key="K_alpha" value="135"/>
-        <config key="K_MR" value="-60"/>
-        <config key="K_p" value="-20"/>
+        <config key="K_MR" value="-5.07"/>
+        <config key="K_p" value="-33.8"/>
         <config key="K_M0" value="0.28"/>
         <config key="K_M" value="0"/>
         <config key="K_q" value="-60"/>
-        <config key="K_MY" value="100"/>
-        <config key="K_r" value="-20"/>
+        <config key="K_MY" value="78"/>
+        <config key="K_r" value="-24.6"/>
       </instance>
     </plugin>
   </extension>

@@ -61,33 +61,39 @@ TEST_F(CalibratedSlocumTest, CarriesThePapersMassModelAndTheSeaDataCoefficients)
   EXPECT_DOUBLE_EQ(p.K_D0, 7.7);
   EXPECT_DOUBLE_EQ(p.K_D, 538);
   EXPECT_DOUBLE_EQ(p.K_alpha, 386);
-  // the paper's Table 2, K_beta with the restoring sign (README)
-  const double K[] = {p.K_beta, p.K_L0, p.K_MR, p.K_p, p.K_M0, p.K_M, p.K_q, p.K_MY, p.K_r};
-  const double T2[] = {-20, 0, -60, -20, 0.28, 0, -60, 100, -20};
-  for (int i = 0; i < 9; ++i) EXPECT_EQ(K[i], T2[i]) << "coefficient " << i;
+  // the paper's Table 2 in the vertical plane
+  const double K[] = {p.K_L0, p.K_M0, p.K_M, p.K_q};
+  const double T2[] = {0, 0.28, 0, -60};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(K[i], T2[i]) << "coefficient " << i;
+  // the lateral build-up of hull, wings and fin, K_MY fitted to the comet's turns (README)
+  const double L[] = {p.K_beta, p.K_MR, p.K_p, p.K_MY, p.K_r};
+  const double B[] = {-44.2, -5.2, -34.6, 80, -25.2};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(L[i], B[i]) << "lateral coefficient " << i;
 }
 
 TEST_F(CalibratedSlocumTest, SideslipDecaysOnlyWithARestoringSideForce) {
-  // README "K_beta": a 3 deg sideslip in the 26 deg, 0.2 kg climb dies out with K_beta = -20;
-  // with the paper's +20 it grows
+  // README "K_beta": a 3 deg sideslip in the 26 deg, 0.2 kg climb dies out with K_beta < 0;
+  // with the sign the paper prints it dies out more slowly
   std::string error;
   Load();
   auto g = sim::GliderModel::Find(m_.get(), &error);
   ASSERT_TRUE(g) << error;
   const SlipResponse dive = KickSideslip(m_.get(), d_.get(), *g, -26, 0.2);
   const SlipResponse climb = KickSideslip(m_.get(), d_.get(), *g, 26, -0.2);
-  Load("key=\"K_beta\" value=\"-20\"", "key=\"K_beta\" value=\"20\"");
+  Load("key=\"K_beta\" value=\"-44.2\"", "key=\"K_beta\" value=\"44.2\"");
   g = sim::GliderModel::Find(m_.get(), &error);
   ASSERT_TRUE(g) << error;
   const SlipResponse climb_paper = KickSideslip(m_.get(), d_.get(), *g, 26, -0.2);
   std::printf("sideslip 3 deg: dive |beta| %.2e deg after 300 s; climb %.2e deg after 300 s, "
-              "decay %.4f/s; climb with K_beta = +20: max |beta| after 30 s %.1f deg\n",
+              "decay %.4f/s; climb with K_beta = +44.2: max |beta| after 30 s %.1f deg\n",
               dive.final_beta, climb.final_beta, climb.decay_rate, climb_paper.max_beta_after_30s);
   EXPECT_LT(dive.final_beta, 1e-3);
   EXPECT_LT(climb.final_beta, 0.05);
   EXPECT_GT(climb.decay_rate, 0);
-  // grows into an oscillating tumble (roll beyond 90 deg within 500 s)
-  EXPECT_GT(climb_paper.max_beta_after_30s, 10);
+  // the yaw stiffness still turns the nose into the flow, but the side force that pushes the
+  // glider along the sideslip slows the recovery
+  std::printf("decay with K_beta = +44.2: %.4f/s\n", climb_paper.decay_rate);
+  EXPECT_LT(climb_paper.decay_rate, 0.8 * climb.decay_rate);
 }
 
 TEST_F(CalibratedSlocumTest, SpeedAt270gAnd26Degrees) {
