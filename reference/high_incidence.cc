@@ -71,6 +71,12 @@ void flow_wrench(const Params& p, const Vec3& V_r, const Vec3& Omega, double del
   // the fin's linear lift increment, as in eq. 7's form: -1/2 rho A C_La delta V^2 to port
   const Vec3 fin(0, -0.5 * p.rho * p.rudder_area * p.rudder_lift_slope * delta * V * V, 0);
   Vec3 fz = k.force + fin, mz = k.moment + p.rudder_position.cross(fin);
+  if (p.shape.hull_length > 0 && p.shape.sideslip_drag) {
+    Vec3 fs, ms;
+    viscous(p, Vec3(0, V_r.y(), 0), Vec3::Zero(), 0, &fs, &ms);
+    fz += fs;
+    mz += ms;
+  }
   if (p.shape.hull_length <= 0) {
     *force = fz;
     *moment = mz;

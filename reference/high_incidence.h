@@ -20,6 +20,7 @@ struct Shape {
   double fin_area = 0;                      // the rudder fin, m^2
   Eigen::Vector3d fin_position = Eigen::Vector3d::Zero();   // FRD, m
   double fit_deg = 15, full_deg = 30;       // blend limits, deg
+  bool sideslip_drag = false;               // cross-flow drag of the sideslip at all angles
 };
 
 // total flow wrench (hydrodynamic force and moment, FRD about the CB, with the rudder) for

@@ -36,6 +36,7 @@ inline Shape SlocumShape() {
   s.wing_position = Eigen::Vector3d(-0.18, 0, 0);
   s.fin_area = 0.015;
   s.fin_position = Eigen::Vector3d(-0.72, 0, -0.13);
+  s.sideslip_drag = true;
   return s;
 }
 

@@ -173,7 +173,7 @@ Eigen::VectorXd ExpectedPassive(const mjModel* m, mjData* d, const sim::GliderMo
   physics::HullModel model;
   model.zhang.K_D0 = 2; model.zhang.K_D = 45; model.zhang.K_beta = -43.2; model.zhang.K_L0 = 0;
   model.zhang.K_alpha = 135; model.zhang.K_MR = -5.07; model.zhang.K_p = -33.8;
-  model.zhang.K_M0 = 0.28; model.zhang.K_M = 0; model.zhang.K_q = -60; model.zhang.K_MY = 78;
+  model.zhang.K_M0 = 0.28; model.zhang.K_M = 0; model.zhang.K_q = -60; model.zhang.K_MY = 79;
   model.zhang.K_r = -24.6;
   model.M_residual = p->residual_added_mass();
   // the model's shape for the high-incidence law, and its rudder (at zero here)
@@ -187,6 +187,7 @@ Eigen::VectorXd ExpectedPassive(const mjModel* m, mjData* d, const sim::GliderMo
   shape.fin_position = Vec3(-0.72, 0, -0.13);
   model.cross_flow = physics::MakeCrossFlowBody(shape, model.zhang, 15 * M_PI / 180,
                                                 30 * M_PI / 180);
+  model.cross_flow.sideslip_drag = true;
   model.has_rudder = true;
   model.rudder.area = 0.015;
   model.rudder.lift_slope = 2.09;

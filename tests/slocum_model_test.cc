@@ -167,7 +167,7 @@ TEST_F(SlocumTest, RudderTurnMatchesTheRudderModel) {
   p.K_beta = -43.2;
   p.K_MR = -5.07;
   p.K_p = -33.8;
-  p.K_MY = 78;
+  p.K_MY = 79;
   p.K_r = -24.6;
   reference::Inputs in;
   in.r_rx = b.rrx_m;

@@ -28,6 +28,8 @@
         <config key="wing_area" value="0.1"/>
         <config key="wing_span" value="0.8367"/>
         <config key="wing_position" value="-0.18 0 0"/>
+        <!-- the lateral build-up below is linear: its sideslip drag is the cross-flow law's -->
+        <config key="sideslip_drag" value="1"/>
         <!-- the rudder: the paper's fin area; lift slope of a fin of aspect ratio 1.5 (README) -->
         <config key="rudder_joint" value="rudder_hinge"/>
         <config key="rudder_area" value="0.015"/>
@@ -55,7 +57,7 @@
         <config key="K_M0" value="0.28"/>
         <config key="K_M" value="0"/>
         <config key="K_q" value="-60"/>
-        <config key="K_MY" value="80"/>
+        <config key="K_MY" value="81"/>
         <config key="K_r" value="-25.2"/>
       </instance>
     </plugin>

@@ -26,6 +26,8 @@
         <config key="wing_area" value="0.1"/>
         <config key="wing_span" value="0.8367"/>
         <config key="wing_position" value="-0.18 0 0"/>
+        <!-- the lateral build-up below is linear: its sideslip drag is the cross-flow law's -->
+        <config key="sideslip_drag" value="1"/>
         <!-- the rudder: Table 1's fin area; lift slope of a fin of aspect ratio 1.5 (README) -->
         <config key="rudder_joint" value="rudder_hinge"/>
         <config key="rudder_area" value="0.015"/>
@@ -52,7 +54,7 @@
         <config key="K_M0" value="0.28"/>
         <config key="K_M" value="0"/>
         <config key="K_q" value="-60"/>
-        <config key="K_MY" value="78"/>
+        <config key="K_MY" value="79"/>
         <config key="K_r" value="-24.6"/>
       </instance>
     </plugin>

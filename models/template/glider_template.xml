@@ -31,6 +31,13 @@
              the CB; leave both out for open water -->
         <config key="hull_length" value="1.45"/>
         <config key="hull_radius" value="0.107"/>
+        <!-- EDIT (optional, with the hull cylinder): the wings' planform area (m^2), span (m) and
+             centre of pressure (FRD, m), for the cross-flow law at high incidence -->
+        <config key="wing_area" value="0.1"/>
+        <config key="wing_span" value="0.8367"/>
+        <config key="wing_position" value="-0.18 0 0"/>
+        <!-- the lateral build-up below is linear: its sideslip drag is the cross-flow law's -->
+        <config key="sideslip_drag" value="1"/>
         <!-- EDIT (optional, leave the four out for a glider without a rudder, and the rudder body
              and actuator below): the hinge, fin area A_r (m^2), fin lift slope C_La (1/rad), the
              fin's centre of pressure (FRD, m) -->
@@ -50,18 +57,19 @@
              Lift/drag given as coefficients: K = C rho S / 2. Damping terms must be <= 0. -->
         <config key="K_D0" value="2"/>
         <config key="K_D" value="45"/>
-        <!-- a side force against the sideslip is negative (the paper prints +20, which pushes
-             the glider further into it; models/slocum_calibrated/README.md) -->
-        <config key="K_beta" value="-20"/>
+        <!-- a side force against the sideslip is negative. The lateral set here is the Slocum's
+             component build-up (models/slocum_paper/README.md, "Turning"): K_MY must beat the
+             Munk moment (M_A sway - M_A surge) for the glider to turn toward its rudder -->
+        <config key="K_beta" value="-43.2"/>
         <config key="K_L0" value="0"/>
         <config key="K_alpha" value="135"/>
-        <config key="K_MR" value="-60"/>
-        <config key="K_p" value="-20"/>
+        <config key="K_MR" value="-5.07"/>
+        <config key="K_p" value="-33.8"/>
         <config key="K_M0" value="0.28"/>
         <config key="K_M" value="0"/>
         <config key="K_q" value="-60"/>
-        <config key="K_MY" value="100"/>
-        <config key="K_r" value="-20"/>
+        <config key="K_MY" value="79"/>
+        <config key="K_r" value="-24.6"/>
       </instance>
     </plugin>
   </extension>

@@ -77,6 +77,9 @@ const std::vector<ConfigKey>& HydroConfigKeys() {
       {"wing_span", "m", "wing span tip to tip (with wing_area)", false},
       {"wing_position", "m", "the wings' centre of pressure in the body frame, FRD (3 numbers, "
                              "with wing_area)", false},
+      {"sideslip_drag", "0 or 1", "1: the cross-flow law's drag in a sideslip acts inside the "
+                                  "K-form's range too, for a K-form without it (default 0)",
+       false},
       {"fit_incidence", "deg", "incidence up to which the K-form acts alone (default 15)", false},
       {"full_incidence", "deg", "incidence from which the cross-flow law acts alone (default "
                                 "30); in between the two blend smoothly", false},
@@ -328,6 +331,11 @@ std::optional<HydroConfig> HydroConfig::FromModel(const mjModel* m, int instance
     c.cross_flow.fin_area = c.rudder.area;
     c.cross_flow.fin_position = c.rudder.position;
   }
+  const std::string sideslip = get("sideslip_drag");
+  if (!sideslip.empty() && sideslip != "0" && sideslip != "1") {
+    return fail("sideslip_drag", "must be 0 or 1, got '" + sideslip + "'");
+  }
+  c.sideslip_drag = sideslip == "1";
   if (!numbers("fit_incidence", 1, &c.fit_incidence_deg, false, &why)) {
     return fail("fit_incidence", why);
   }

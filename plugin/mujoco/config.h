@@ -53,6 +53,7 @@ struct HydroConfig {
   std::string rudder_joint;          // hinge whose angle is the rudder deflection; "": none
   ::glider::physics::Rudder rudder;  // its fin
   ::glider::physics::CrossFlowGeometry cross_flow;  // hull, wings and fin for high incidence
+  bool sideslip_drag = false;      // cross-flow drag in a sideslip inside the K-form's range
   double fit_incidence_deg = 15;   // the K-form alone up to this incidence
   double full_incidence_deg = 30;  // the cross-flow law alone from this one
 

@@ -73,6 +73,7 @@ std::unique_ptr<HydroPlugin> HydroPlugin::Create(const mjModel* m, int instance,
     p->model_.cross_flow = ::glider::physics::MakeCrossFlowBody(
         config->cross_flow, k, config->fit_incidence_deg * kRad,
         config->full_incidence_deg * kRad);
+    p->model_.cross_flow.sideslip_drag = config->sideslip_drag;
   }
   p->model_.has_rudder = !config->rudder_joint.empty();
   p->model_.rudder = config->rudder;

@@ -27,6 +27,12 @@ FlowResult FlowWrench(const HullModel& model, const HullMotion& m) {
   out.zhang_share = ZhangShare(model.cross_flow, Incidence(V_r));
   if (out.zhang_share > 0) {
     out.body = FittedWrench(model, out.flow, m);
+    // a K-form without drag in sideslip (a linear lateral build-up): a sideslip's own
+    // cross-flow drag, second order in beta, so nothing changes at beta = 0
+    if (model.cross_flow.sideslip_drag) {
+      out.body += ViscousCrossFlowWrench(model.cross_flow, Vec3(0, V_r.y(), 0), Vec3::Zero(),
+                                         m.density, 0);
+    }
     out.body.force *= out.zhang_share;
     out.body.moment *= out.zhang_share;
   }

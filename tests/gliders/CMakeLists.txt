@@ -3,3 +3,4 @@
 glider_test(gliders_test glider_reference)
 glider_test(seawing_test glider_reference)
 glider_test(slocum_calibrated_test glider_reference)
+glider_test(turning_test glider_reference)

@@ -110,17 +110,20 @@ inline reference::Params ParamsFromModel(const mjModel* m, const sim::GliderMode
       shape.fin_position = reference::Vec3(fin_at[0], fin_at[1], fin_at[2]);
     }
   }
+  const std::vector<double> sideslip = ConfigNumbers(m, g.instance, "sideslip_drag");
+  shape.sideslip_drag = sideslip.size() == 1 && sideslip[0] == 1;
   p.shape = shape;
   return p;
 }
 
 // a flight of model m through schedule text (fails the test and returns null on error)
-inline std::unique_ptr<sim::Flight> MakeFlight(mjModel* m, mjData* d, const std::string& csv) {
+inline std::unique_ptr<sim::Flight> MakeFlight(mjModel* m, mjData* d, const std::string& csv,
+                                               const sim::FlightOptions& options = {}) {
   std::string error;
   std::optional<sim::Schedule> s = sim::Schedule::Parse(csv, "schedule", &error);
   EXPECT_TRUE(s) << error;
   if (!s) return nullptr;
-  std::unique_ptr<sim::Flight> f = sim::Flight::Create(m, d, std::move(s), {}, &error);
+  std::unique_ptr<sim::Flight> f = sim::Flight::Create(m, d, std::move(s), options, &error);
   EXPECT_TRUE(f) << error;
   return f;
 }

@@ -67,7 +67,7 @@ TEST_F(CalibratedSlocumTest, CarriesThePapersMassModelAndTheSeaDataCoefficients)
   for (int i = 0; i < 4; ++i) EXPECT_EQ(K[i], T2[i]) << "coefficient " << i;
   // the lateral build-up of hull, wings and fin, K_MY fitted to the comet's turns (README)
   const double L[] = {p.K_beta, p.K_MR, p.K_p, p.K_MY, p.K_r};
-  const double B[] = {-44.2, -5.2, -34.6, 80, -25.2};
+  const double B[] = {-44.2, -5.2, -34.6, 81, -25.2};
   for (int i = 0; i < 5; ++i) EXPECT_EQ(L[i], B[i]) << "lateral coefficient " << i;
 }
 

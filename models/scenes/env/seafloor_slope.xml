@@ -7,7 +7,7 @@
   </custom>
   <worldbody>
     <geom name="seabed" type="plane" size="500 500 0.1" pos="0 0 -30" euler="-0.174533 0 0"
-          rgba="0.45 0.38 0.26 1" friction="0.8 0.02 0.002" solref="0.05 1"
-          solimp="0.95 0.99 0.002" condim="3"/>
+          rgba="0.45 0.38 0.26 1" friction="0.8 0.02 0.03" solref="0.05 1"
+          solimp="0.95 0.99 0.002" condim="6"/>
   </worldbody>
 </mujoco>
