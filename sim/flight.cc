@@ -3,8 +3,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plugin/physics/flow.h"
-#include "plugin/physics/frames.h"
 #include "sim/mujoco_guard.h"
 
 namespace glider::sim {
@@ -19,6 +17,24 @@ std::string Where(const Schedule& s, const Schedule::Entry& e) {
   return s.origin() + ":" + std::to_string(e.line) + ":" + std::to_string(e.column) + ": ";
 }
 
+// a current set point in the paper's form: what the ocean can have
+bool CheckCurrent(double mps, double alpha_deg, double beta_deg, std::string* error) {
+  char buf[200];
+  if (!(std::isfinite(mps) && mps >= 0 && mps <= kMaxCurrent)) {
+    std::snprintf(buf, sizeof(buf), "current intensity %g m/s is out of range: ocean currents "
+                  "are 0 to %g m/s", mps, kMaxCurrent);
+  } else if (!std::isfinite(alpha_deg) || !std::isfinite(beta_deg)) {
+    std::snprintf(buf, sizeof(buf), "current angles must be finite (alpha_c %g deg, beta_c %g "
+                  "deg)", alpha_deg, beta_deg);
+  } else {
+    return true;
+  }
+  *error = buf;
+  return false;
+}
+
+physics::Vec3 Wind(const mjModel* m) { return {m->opt.wind[0], m->opt.wind[1], m->opt.wind[2]}; }
+
 }  // namespace
 
 std::unique_ptr<Flight> Flight::Create(mjModel* m, mjData* d, std::optional<Schedule> schedule,
@@ -30,6 +46,8 @@ std::unique_ptr<Flight> Flight::Create(mjModel* m, mjData* d, std::optional<Sche
   if (!CheckOptions(m, f->glider_, options, error)) return nullptr;
   f->schedule_ = std::move(schedule);
   f->options_ = options;
+  f->current_ = CurrentRamp(options.current_ramp_s);
+  f->model_wind_ = f->wind_written_ = Wind(m);
   if (options.dt) m->opt.timestep = *options.dt;
   // the autopilot's output limits are the mass drive's set-point range
   PitchGains gains = options.pitch;
@@ -96,13 +114,8 @@ bool Flight::CheckOptions(const mjModel* m, const GliderModel& g, const FlightOp
   }
   // the current: the option's, else the model's opt.wind
   if (o.current_mps) {
-    if (!(std::isfinite(*o.current_mps) && *o.current_mps >= 0 && *o.current_mps <= kMaxCurrent)) {
-      return fail("current intensity %g m/s is out of range: ocean currents are 0 to %g m/s",
-                  *o.current_mps, kMaxCurrent);
-    }
-    if (!std::isfinite(o.current_alpha_deg) || !std::isfinite(o.current_beta_deg)) {
-      return fail("current angles must be finite (alpha_c %g deg, beta_c %g deg)",
-                  o.current_alpha_deg, o.current_beta_deg);
+    if (!CheckCurrent(*o.current_mps, o.current_alpha_deg, o.current_beta_deg, error)) {
+      return false;
     }
   } else {
     const double* w = m->opt.wind;
@@ -111,6 +124,10 @@ bool Flight::CheckOptions(const mjModel* m, const GliderModel& g, const FlightOp
       return fail("the model's <option wind> (the current) is %g m/s: it must be finite and at "
                   "most %g m/s", speed, kMaxCurrent);
     }
+  }
+  if (!(std::isfinite(o.current_ramp_s) && o.current_ramp_s >= 0)) {
+    return fail("current ramp %g s must be a finite number of seconds >= 0 (0: at once)",
+                o.current_ramp_s, 0);
   }
   const double* gravity = m->opt.gravity;
   const double g_norm = std::sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] +
@@ -195,6 +212,23 @@ bool Flight::CheckRanges(std::string* error) const {
 
 bool Flight::Reset(std::string* error) {
   failed_.clear();
+  // the initial current at once, before the data's reset (which the plugin may read it in):
+  // the schedule's at the start, else the option's, else the model's own
+  AdoptOutsideCurrent();
+  const double t0 = m_->nkey > 0 ? m_->key_time[0] : 0;
+  if (HasScheduledCurrent()) {
+    scheduled_current_ = current_target_ = ScheduledCurrent(t0);
+    current_.Jump(CurrentEnu(current_target_), t0);
+  } else if (options_.current_mps) {
+    current_target_ = {*options_.current_mps, options_.current_alpha_deg,
+                       options_.current_beta_deg};
+    current_.Jump(CurrentEnu(current_target_), t0);
+  } else {
+    current_target_ = CurrentSetPointOf(model_wind_);
+    current_.Jump(model_wind_, t0);
+  }
+  for (int i = 0; i < 3; ++i) m_->opt.wind[i] = current_.At(t0)[i];
+  wind_written_ = Wind(m_);
   if (!GuardedCall(m_->nkey > 0 ? +[](const mjModel* m, mjData* d) { mj_resetDataKeyframe(m, d, 0); }
                                 : +[](const mjModel* m, mjData* d) { mj_resetData(m, d); },
                    m_, d_, error)) {
@@ -210,10 +244,10 @@ bool Flight::Reset(std::string* error) {
     qpos[5] = 0;
     qpos[6] = std::sin(yaw / 2);
   }
-  if (options_.current_mps) {
-    const physics::Vec3 v = physics::NedToEnu(physics::CurrentNed(
-        *options_.current_mps, options_.current_alpha_deg * kRad, options_.current_beta_deg * kRad));
-    for (int i = 0; i < 3; ++i) m_->opt.wind[i] = v[i];
+  // a glider drifting with the water, as a real one is at the surface: no relative flow, so
+  // no start-up transient (from rest a cross current would first knock it over)
+  if (!options_.start_at_rest) {
+    for (int i = 0; i < 3; ++i) d_->qvel[glider_.hull_dof + i] = m_->opt.wind[i];
   }
   pitch_.Reset();
   if (!GuardedForward(m_, d_, error)) return false;
@@ -240,20 +274,62 @@ double Flight::NetBuoyancyAtZeroBladder() const {
   return d_->sensordata[glider_.sensor_adr + 3] + 1e-3 * LocalDensity() * act_at_forward_;
 }
 
+bool Flight::HasScheduledCurrent() const {
+  return schedule_ && (schedule_->Has(Column::kCurrentMps) ||
+                       schedule_->Has(Column::kCurrentAlphaDeg) ||
+                       schedule_->Has(Column::kCurrentBetaDeg));
+}
+
+CurrentSetPoint Flight::ScheduledCurrent(double t) const {
+  // a column the schedule has not comes from the options
+  const Schedule& s = *schedule_;
+  return {s.Has(Column::kCurrentMps) ? s.At(Column::kCurrentMps, t)
+                                     : options_.current_mps.value_or(0),
+          s.Has(Column::kCurrentAlphaDeg) ? s.At(Column::kCurrentAlphaDeg, t)
+                                          : options_.current_alpha_deg,
+          s.Has(Column::kCurrentBetaDeg) ? s.At(Column::kCurrentBetaDeg, t)
+                                         : options_.current_beta_deg};
+}
+
+void Flight::AdoptOutsideCurrent() {
+  const physics::Vec3 w = Wind(m_);
+  if (w == wind_written_) return;
+  model_wind_ = w;
+  current_target_ = CurrentSetPointOf(w);
+  current_.Jump(w, d_->time);
+  wind_written_ = w;
+}
+
+void Flight::SetTarget(const CurrentSetPoint& c) {
+  current_target_ = c;
+  current_.Retarget(CurrentEnu(c), d_->time);
+}
+
+void Flight::WriteCurrent() {
+  const physics::Vec3 w = current_.At(d_->time);
+  for (int i = 0; i < 3; ++i) m_->opt.wind[i] = w[i];
+  wind_written_ = w;
+}
+
+bool Flight::SetCurrent(double mps, double alpha_deg, double beta_deg, std::string* error) {
+  if (!CheckCurrent(mps, alpha_deg, beta_deg, error)) return false;
+  AdoptOutsideCurrent();  // a ramp starts from the current as it is now
+  SetTarget({mps, alpha_deg, beta_deg});
+  WriteCurrent();
+  return true;
+}
+
 void Flight::ApplySchedule() {
   if (!schedule_) return;
   const Schedule& s = *schedule_;
   const double t = d_->time;
-  if (s.Has(Column::kCurrentMps) || s.Has(Column::kCurrentAlphaDeg) ||
-      s.Has(Column::kCurrentBetaDeg)) {
-    const double Vc = s.Has(Column::kCurrentMps) ? s.At(Column::kCurrentMps, t)
-                                                 : options_.current_mps.value_or(0);
-    const double a = s.Has(Column::kCurrentAlphaDeg) ? s.At(Column::kCurrentAlphaDeg, t)
-                                                     : options_.current_alpha_deg;
-    const double b = s.Has(Column::kCurrentBetaDeg) ? s.At(Column::kCurrentBetaDeg, t)
-                                                    : options_.current_beta_deg;
-    const physics::Vec3 v = physics::NedToEnu(physics::CurrentNed(Vc, a * kRad, b * kRad));
-    for (int i = 0; i < 3; ++i) m_->opt.wind[i] = v[i];
+  // a change of the schedule's current is a new target; a live set point holds until then
+  if (HasScheduledCurrent()) {
+    const CurrentSetPoint c = ScheduledCurrent(t);
+    if (c != scheduled_current_) {
+      scheduled_current_ = c;
+      SetTarget(c);
+    }
   }
   if (s.Has(Column::kPitchDeg)) {
     d_->ctrl[glider_.mass_x] =
@@ -279,7 +355,9 @@ bool Flight::Step(std::string* error) {
     *error = failed_ + " (reset the flight to go on)";
     return false;
   }
+  AdoptOutsideCurrent();
   ApplySchedule();
+  WriteCurrent();
   const double act_before = BladderActivation();
   const int bad_before = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                          d_->warning[mjWARN_BADQPOS].number;
@@ -295,6 +373,7 @@ bool Flight::Step(std::string* error) {
     *error = failed_;
     return false;
   }
+  WriteCurrent();  // the current at the new time, for whoever reads opt.wind between steps
   const int bad_after = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                         d_->warning[mjWARN_BADQPOS].number;
   bool ok = bad_after == bad_before;

@@ -9,6 +9,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/current_ramp.h"
 #include "sim/glider_model.h"
 #include "sim/pitch_controller.h"
 #include "sim/schedule.h"
@@ -23,6 +24,10 @@ struct FlightOptions {
   double current_beta_deg = 0;        // beta_c, deg
   std::optional<double> depth0;       // initial CB depth, m
   std::optional<double> heading_deg;  // initial compass heading, deg
+  bool start_at_rest = false;         // start at rest over ground, not drifting with the water
+  double current_ramp_s = 30;         // s a change of the current's target takes (linear; 0:
+                                      // at once): a pilot sees a new current within half a
+                                      // minute, and 0.3 m/s accelerates the water 0.01 m/s^2
   PitchGains pitch;                   // autopilot gains
   bool enforce_max_timestep = true;   // refuse timesteps beyond the model's max_timestep (the
                                       // benchmarks that measure that limit switch it off)
@@ -54,6 +59,12 @@ class Flight {
   const std::string& failure() const { return failed_; }
   // the pilot's state now
   GliderState State() const;
+  // a new target for the current (paper form, V_c 0 to 10 m/s): the current ramps to it from
+  // its present value over current_ramp_s; false with a message on a bad set point. A
+  // schedule's current columns set the target again whenever their value changes.
+  bool SetCurrent(double mps, double alpha_deg, double beta_deg, std::string* error);
+  // the current's target (where the ramp goes; the present current is in opt.wind)
+  const CurrentSetPoint& current_target() const { return current_target_; }
   // the glider's parts in the model
   const GliderModel& glider() const { return glider_; }
   // the model's timestep, s
@@ -71,6 +82,13 @@ class Flight {
   double LocalDensity() const;              // water density at the CB (plugin sensor), kg/m^3
   double NetBuoyancyAtZeroBladder() const;  // from the sensors of the last forward pass, kg
   void ApplySchedule();
+  bool HasScheduledCurrent() const;
+  CurrentSetPoint ScheduledCurrent(double t) const;  // the schedule's current at t
+  // someone else wrote opt.wind since the flight did (MuJoCo's tools edit it live): that value
+  // is the current from now on, at once, and the model's own for a Reset
+  void AdoptOutsideCurrent();
+  void SetTarget(const CurrentSetPoint& c);  // a new target from now on
+  void WriteCurrent();                       // opt.wind from the ramp at d->time
 
   mjModel* m_;
   mjData* d_;
@@ -85,6 +103,11 @@ class Flight {
   double density_at_forward_ = 1025;  // water density at the CB then, kg/m^3
   double act_at_forward_ = 0;   // bladder activation when the step's sensors were computed, L
   std::string failed_;          // why the flight failed, "" while it flies
+  CurrentRamp current_;             // the current's target and the ramp to it
+  CurrentSetPoint current_target_;  // the target as it was set
+  CurrentSetPoint scheduled_current_;  // the schedule's current when it last set the target
+  physics::Vec3 model_wind_;        // the model's own current (opt.wind not written by us), ENU
+  physics::Vec3 wind_written_;      // what the flight last wrote into opt.wind
 };
 
 }  // namespace glider::sim

@@ -21,7 +21,7 @@ struct CycleLog {
   double ctrl_min = 1, ctrl_max = -1;    // mass_x set points commanded
 };
 
-CycleLog FlyCycle(const std::string& mission, bool start_with_water = false) {
+CycleLog FlyCycle(const std::string& mission, bool start_at_rest = false) {
   CycleLog log;
   sim::ModelPtr m = LoadSlocum();
   sim::DataPtr d(mj_makeData(m.get()));
@@ -30,17 +30,10 @@ CycleLog FlyCycle(const std::string& mission, bool start_with_water = false) {
   EXPECT_TRUE(schedule) << error;
   sim::FlightOptions options;
   options.heading_deg = 0;  // north, as in the paper
+  options.start_at_rest = start_at_rest;
   auto flight = sim::Flight::Create(m.get(), d.get(), schedule, options, &error);
   EXPECT_TRUE(flight) << error;
   if (!flight) return log;
-  if (start_with_water) {
-    flight->Step(&error);  // the first step sets opt.wind from the schedule
-    mj_resetDataKeyframe(m.get(), d.get(), 0);
-    d->qpos[3] = std::sqrt(0.5);
-    d->qpos[6] = std::sqrt(0.5);
-    for (int i = 0; i < 3; ++i) d->qvel[i] = m->opt.wind[i];
-    mj_forward(m.get(), d.get());
-  }
   const int per_second = static_cast<int>(std::lround(1 / m->opt.timestep));
   log.states.push_back(flight->State());
   for (int i = 1; i <= 600 * per_second; ++i) {
@@ -88,8 +81,9 @@ TEST(PaperCycleFlight, HoldsReachTheAnalyticSteadyGlide) {
 
 TEST(PaperCycleFlight, CurrentShiftsTheGroundTrackByCurrentTimesTime) {
   const CycleLog still = FlyCycle("missions/paper_cycle.csv");
-  // moving with the water from the start: the water-relative flight is the same, exactly
-  const CycleLog with = FlyCycle("missions/paper_cycle_current.csv", true);
+  // moving with the water from the start (the default): the water-relative flight is the same,
+  // exactly
+  const CycleLog with = FlyCycle("missions/paper_cycle_current.csv");
   const double v_c_north = -0.12;  // Table 5: 0.12 m/s towards the south
   double worst_exact = 0;
   for (int t = 0; t <= 600; t += 10) {
@@ -102,7 +96,7 @@ TEST(PaperCycleFlight, CurrentShiftsTheGroundTrackByCurrentTimesTime) {
   // from rest over ground, as the paper's run starts, the water first has to carry the glider
   // along (a 0.12 m/s flow pushes it with a few hundredths of a newton): the shift lags v_c t
   // by that pick-up, then grows at v_c once the glider drifts with the water
-  const CycleLog from_rest = FlyCycle("missions/paper_cycle_current.csv");
+  const CycleLog from_rest = FlyCycle("missions/paper_cycle_current.csv", true);
   auto shift = [&](int t) { return from_rest.states[t].north - still.states[t].north; };
   std::printf("ground-track shift from rest: %.3f m after 300 s, %.3f m after 600 s (v_c t = "
               "%.1f m); moving with the water from the start: worst deviation %.2e m\n",
