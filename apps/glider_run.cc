@@ -1,14 +1,11 @@
 // glider-run: flies a glider model headless through a schedule and writes the run CSV.
 // Exit codes: 0 success, 2 usage or input error (no output left behind), 1 runtime failure.
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "sim/flight.h"
+#include "sim/flight_flags.h"
 #include "sim/glider_model.h"
 #include "sim/mujoco_guard.h"
 #include "sim/run.h"
@@ -16,7 +13,7 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: glider-run MODEL.xml [options]
+constexpr const char* kUsageHead = R"(usage: glider-run MODEL.xml [options]
 
 Flies a glider model (MJCF with the glider.hydro plugin) headless and writes the run CSV.
 
@@ -27,13 +24,8 @@ options:
                         current_alpha_deg, current_beta_deg; interpolated linearly, held
                         after the last row
   --duration S          simulated time in s (default: the schedule's last t, or 600)
-  --dt S                timestep in s (default: the model's)
-  --current VC,ALPHA_C_DEG,BETA_C_DEG
-                        uniform ocean current in the paper's form (eq. 11, NED): intensity
-                        m/s, alpha_c and beta_c in deg (default: the model's opt.wind)
-  --depth0 M            initial depth of the centre of buoyancy in m (default: the model's)
-  --heading DEG         initial compass heading in deg (default: the model's)
-  --out RUN.csv         output file (default: - for standard output)
+)";
+constexpr const char* kUsageTail = R"(  --out RUN.csv         output file (default: - for standard output)
   --log-interval S      time between logged rows in s (default 1)
   --quiet               no progress on standard error
   --help                this text
@@ -44,17 +36,11 @@ alpha_deg, beta_deg, v_north, v_east, v_down, mb_kg, bladder_cc, rrx_m, gamma_de
 Exit status: 0 done, 2 usage or input error, 1 the simulation failed (message names the time).
 )";
 
+constexpr int kHelpColumn = 24;  // where the descriptions start
+
 int UsageError(const std::string& message) {
   std::fprintf(stderr, "glider-run: %s\n(try glider-run --help)\n", message.c_str());
   return 2;
-}
-
-bool ParseDouble(const std::string& text, double* out) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
 }
 
 struct Args {
@@ -79,13 +65,22 @@ int ParseArgs(int argc, char** argv, Args* a) {
     auto number = [&](double* v, const char* what) -> int {
       std::string text;
       if (!value(&text)) return UsageError(arg + " needs " + what);
-      if (!ParseDouble(text, v)) return UsageError(arg + ": '" + text + "' is not a number");
+      if (!glider::sim::ParseNumber(text, v)) {
+        return UsageError(arg + ": '" + text + "' is not a number");
+      }
       return -1;
     };
     double x = 0;
     int rc = -1;
+    std::string error;
+    const glider::sim::FlagParse flight_flag =
+        glider::sim::ParseFlightFlag(argc, argv, &i, &a->flight, &error);
+    if (flight_flag == glider::sim::FlagParse::kError) return UsageError(error);
+    if (flight_flag == glider::sim::FlagParse::kDone) continue;
     if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
+      std::fputs(kUsageHead, stdout);
+      std::fputs(glider::sim::FlightFlagsHelp(kHelpColumn).c_str(), stdout);
+      std::fputs(kUsageTail, stdout);
       return 0;
     } else if (arg == "--schedule") {
       if (!value(&a->schedule)) return UsageError("--schedule needs a file");
@@ -97,38 +92,10 @@ int ParseArgs(int argc, char** argv, Args* a) {
       if ((rc = number(&x, "seconds")) >= 0) return rc;
       if (!(x > 0)) return UsageError("--duration must be positive");
       a->duration = x;
-    } else if (arg == "--dt") {
-      if ((rc = number(&x, "seconds")) >= 0) return rc;
-      if (!(x > 0 && x <= 1)) return UsageError("--dt must be in (0, 1] s");
-      a->flight.dt = x;
     } else if (arg == "--log-interval") {
       if ((rc = number(&x, "seconds")) >= 0) return rc;
       if (!(x > 0)) return UsageError("--log-interval must be positive");
       a->log_interval = x;
-    } else if (arg == "--depth0") {
-      if ((rc = number(&x, "metres")) >= 0) return rc;
-      if (x < 0) return UsageError("--depth0 cannot be negative");
-      a->flight.depth0 = x;
-    } else if (arg == "--heading") {
-      if ((rc = number(&x, "degrees")) >= 0) return rc;
-      a->flight.heading_deg = x;
-    } else if (arg == "--current") {
-      std::string text;
-      if (!value(&text)) return UsageError("--current needs VC,ALPHA_C_DEG,BETA_C_DEG");
-      double v[3];
-      size_t start = 0;
-      for (int k = 0; k < 3; ++k) {
-        const size_t comma = text.find(',', start);
-        const std::string part = text.substr(start, k < 2 ? comma - start : std::string::npos);
-        if ((k < 2 && comma == std::string::npos) || !ParseDouble(part, &v[k])) {
-          return UsageError("--current: '" + text + "' is not VC,ALPHA_C_DEG,BETA_C_DEG");
-        }
-        start = comma + 1;
-      }
-      if (v[0] < 0) return UsageError("--current: the intensity cannot be negative");
-      a->flight.current_mps = v[0];
-      a->flight.current_alpha_deg = v[1];
-      a->flight.current_beta_deg = v[2];
     } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
       return UsageError("unknown option " + arg);
     } else if (a->model.empty()) {

@@ -1,6 +1,6 @@
 # the simulation library the runner, the viewer and the Python package share
 add_library(glider_sim STATIC plugin_library.cc glider_model.cc pitch_controller.cc
-  schedule.cc current_ramp.cc flight.cc mujoco_guard.cc output_file.cc
+  schedule.cc current_ramp.cc flight.cc flight_flags.cc mujoco_guard.cc output_file.cc
   run_log.cc run.cc)
 target_link_libraries(glider_sim PUBLIC glider_physics mujoco::mujoco)
 target_compile_definitions(glider_sim PRIVATE

@@ -1,5 +1,7 @@
 // glider-run from the outside: usage errors and exit codes, input errors that leave no output,
 // the output's columns and units, and a runtime failure reported with its time.
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -26,7 +28,8 @@ TEST(Runner, HelpExplainsEveryFlag) {
   const Result r = RunCli("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* flag : {"--schedule", "--duration", "--dt", "--current", "--depth0",
-                           "--heading", "--out", "--log-interval", "--quiet", "--help"}) {
+                           "--heading", "--start-at-rest", "--current-ramp", "--out",
+                           "--log-interval", "--quiet", "--help"}) {
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   }
 }
@@ -42,6 +45,11 @@ TEST(Runner, UsageErrorsExitTwo) {
       {kSlocum + " --current 0.1,180", "--current: '0.1,180' is not VC,ALPHA_C_DEG,BETA_C_DEG"},
       {kSlocum + " --depth0 -1", "--depth0 cannot be negative"},
       {kSlocum + " --schedule", "--schedule needs a file"},
+      {kSlocum + " --current-ramp -1", "--current-ramp cannot be negative"},
+      {kSlocum + " --current-ramp abc", "--current-ramp: 'abc' is not a number"},
+      {kSlocum + " --current-ramp inf", "--current-ramp: 'inf' is not a number"},
+      {kSlocum + " --current-ramp", "--current-ramp needs seconds"},
+      {kSlocum + " --start-at-rest=yes", "unknown option --start-at-rest=yes"},
       {kSlocum + " other.xml", "unexpected argument 'other.xml'"},
       {"/nonexistent/glider.xml", "/nonexistent/glider.xml: cannot open model file"},
   };
@@ -127,6 +135,72 @@ TEST(Runner, CurrentFlagAndStdout) {
   const auto rows = ReadCsv(r.out);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0], sim::RunColumns());
+}
+
+// a column of a run CSV's row, by name
+double Cell(const std::vector<std::vector<std::string>>& rows, size_t row, const char* name) {
+  for (size_t i = 0; i < rows[0].size(); ++i) {
+    if (rows[0][i] == name && row < rows.size()) return std::stod(rows[row][i]);
+  }
+  ADD_FAILURE() << name << " row " << row;
+  return NAN;
+}
+
+// the water's velocity (north, east, down) from a row: ground velocity less the flow through
+// the water (u, v, w, FRD) turned into NED by the attitude
+std::array<double, 3> WaterNed(const std::vector<std::vector<std::string>>& rows, size_t row) {
+  constexpr double kDeg = M_PI / 180;
+  const double phi = Cell(rows, row, "roll_deg") * kDeg, th = Cell(rows, row, "pitch_deg") * kDeg,
+               psi = Cell(rows, row, "heading_deg") * kDeg;
+  const double u = Cell(rows, row, "u"), v = Cell(rows, row, "v"), w = Cell(rows, row, "w");
+  const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(th), st = std::sin(th),
+               cp = std::cos(psi), sp = std::sin(psi);
+  // R_NB = Rz(psi) Ry(theta) Rx(phi)
+  const double n = cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w;
+  const double e = sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w;
+  const double d = -st * u + ct * sf * v + ct * cf * w;
+  return {Cell(rows, row, "v_north") - n, Cell(rows, row, "v_east") - e,
+          Cell(rows, row, "v_down") - d};
+}
+
+TEST(Runner, StartsWithTheWaterUnlessAtRest) {
+  // 0.12 m/s towards the south: the first row drifts with it, or is still over ground
+  auto first_row = [](const std::string& flags) {
+    const Result r = RunCli(kSlocum + " --duration 1 --current 0.12,180,0 --quiet" + flags);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return ReadCsv(r.out);
+  };
+  const auto drifting = first_row(""), at_rest = first_row(" --start-at-rest");
+  EXPECT_NEAR(Cell(drifting, 1, "v_north"), -0.12, 1e-9);
+  EXPECT_NEAR(Cell(drifting, 1, "speed"), 0, 1e-9);  // no flow through the water
+  EXPECT_NEAR(Cell(at_rest, 1, "v_north"), 0, 1e-12);
+  EXPECT_NEAR(Cell(at_rest, 1, "speed"), 0.12, 1e-9);
+  for (const auto* rows : {&drifting, &at_rest}) EXPECT_NEAR(WaterNed(*rows, 1)[0], -0.12, 1e-9);
+}
+
+TEST(Runner, CurrentRampFlagTimesAScheduledChange) {
+  // the schedule turns a 0.2 m/s eastward current on at t = 10 s: with --current-ramp 20 the
+  // water is half-way at t = 20 s and there at 30 s; with 0 at once
+  const std::string sched = Write("gust.csv", "t,current_mps,current_beta_deg\n0,0,90\n10,0,90\n"
+                                              "10.01,0.2,90\n60,0.2,90\n");
+  auto fly = [&](const std::string& flags) {
+    const Result r = RunCli(kSlocum + " --schedule " + sched + " --quiet" + flags);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return ReadCsv(r.out);
+  };
+  const auto ramped = fly(" --current-ramp 20"), at_once = fly(" --current-ramp 0"),
+             by_default = fly("");
+  ASSERT_EQ(ramped.size(), 62u);  // header, t = 0 .. 60
+  std::printf("water east at 15, 20, 30 s: %.4f %.4f %.4f m/s (20 s ramp), %.4f m/s at 20 s "
+              "(default), %.4f m/s at 11 s (at once)\n", WaterNed(ramped, 16)[1], WaterNed(ramped, 21)[1],
+              WaterNed(ramped, 31)[1], WaterNed(by_default, 21)[1], WaterNed(at_once, 12)[1]);
+  EXPECT_NEAR(WaterNed(ramped, 10)[1], 0, 1e-9);
+  EXPECT_NEAR(WaterNed(ramped, 16)[1], 0.05, 2e-3);
+  EXPECT_NEAR(WaterNed(ramped, 21)[1], 0.1, 2e-3);
+  EXPECT_NEAR(WaterNed(ramped, 31)[1], 0.2, 2e-3);
+  EXPECT_NEAR(WaterNed(ramped, 32)[1], 0.2, 1e-9);
+  EXPECT_NEAR(WaterNed(by_default, 21)[1], 0.2 / 3, 2e-3);  // 30 s by default
+  EXPECT_NEAR(WaterNed(at_once, 12)[1], 0.2, 1e-9);
 }
 
 TEST(Runner, RuntimeFailureExitsOneWithTheTime) {
