@@ -65,8 +65,8 @@ struct App {
 inline App* app = nullptr;
 
 // -- app_setup.cc
-void CurrentToPanel();  // the current panel from opt.wind
-void PanelToCurrent();  // opt.wind from the current panel
+void CurrentToPanel();  // the current panel from the flight's current target
+void PanelToCurrent();  // the flight's current target from the current panel (it ramps)
 std::string DeviceStatus();
 void BuildUi();
 void MakeRendering();   // scene, GL context, inset and panel for the session's model

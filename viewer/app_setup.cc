@@ -1,31 +1,20 @@
 // Building the panel and the rendering for a session, the current panel, and Restart.
 #include "viewer/app.h"
 
-#include <cmath>
-
-#include "plugin/physics/flow.h"
-#include "plugin/physics/frames.h"
-
 namespace glider::viewer {
 
-namespace {
-constexpr double kRad = M_PI / 180;
-}  // namespace
-
 void CurrentToPanel() {
-  const mjtNum* w = app->session->model()->opt.wind;
-  const auto p = glider::physics::CurrentParameters(
-      glider::physics::EnuToNed(glider::physics::Vec3(w[0], w[1], w[2])));
-  app->ui.values().current[0] = p[0];
-  app->ui.values().current[1] = p[1] / kRad;
-  app->ui.values().current[2] = p[2] / kRad;
+  const sim::CurrentSetPoint& c = app->session->current_target();
+  app->ui.values().current[0] = c.mps;
+  app->ui.values().current[1] = c.alpha_deg;
+  app->ui.values().current[2] = c.beta_deg;
 }
 
 void PanelToCurrent() {
+  // a new target, not opt.wind itself: the flight ramps the water to it
   const mjtNum* c = app->ui.values().current;
-  const auto v = glider::physics::NedToEnu(
-      glider::physics::CurrentNed(c[0], c[1] * kRad, c[2] * kRad));
-  for (int i = 0; i < 3; ++i) app->session->model()->opt.wind[i] = v[i];
+  std::string error;
+  if (!app->session->SetCurrent({c[0], c[1], c[2]}, &error)) app->error_box = error;
 }
 
 std::string DeviceStatus() { return app->input ? app->input->Status() : "keyboard"; }

@@ -33,7 +33,7 @@ int Run(int argc, char** argv) {
   bool help = false;
   auto parsed = ParseOptions(argc, argv, &help, &error);
   if (help) {
-    std::fputs(Usage(), stdout);
+    std::fputs(Usage().c_str(), stdout);
     return 0;
   }
   if (!parsed) return Fail(error);

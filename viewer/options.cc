@@ -4,9 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "sim/flight_flags.h"
+
 namespace glider::viewer {
 
-const char* Usage() {
+namespace {
+
+// the parts of the usage text around the flight flags glider-run shares
+const char* UsageHead() {
   return R"(usage: glider-viewer MODEL.xml [options]
 
 Flies a glider model (MJCF with the glider.hydro plugin) in a window: four views, live plots,
@@ -16,8 +21,11 @@ flying:
   --schedule FILE.csv       fly a glider-run schedule (pitch autopilot and all)
   --replay RUN.csv          replay a glider-run CSV instead of flying
   --log RUN.csv             log the flight in glider-run's columns, a row per simulated second
-  --current VC,A,B          initial ocean current: m/s, alpha_c and beta_c in degrees
-input devices:
+)";
+}
+
+const char* UsageTail() {
+  return R"(input devices:
   --device NAME             keyboard (default), gamepad, spacemouse, falcon, falcon-emulator;
                             the keyboard always works and takes over if a device is lost
   --mapping FILE            axis mapping of the device, or of the keyboard without one
@@ -53,14 +61,6 @@ left/right rolls it, as long as it is held.
 )";
 }
 
-namespace {
-
-bool ParseNumber(const std::string& s, double* v) {
-  char* end = nullptr;
-  *v = std::strtod(s.c_str(), &end);
-  return !s.empty() && *end == '\0' && std::isfinite(*v);
-}
-
 bool ParseInt(const std::string& s, int* v) {
   char* end = nullptr;
   const long n = std::strtol(s.c_str(), &end, 10);
@@ -68,7 +68,15 @@ bool ParseInt(const std::string& s, int* v) {
   return !s.empty() && *end == '\0';
 }
 
+constexpr int kHelpColumn = 28;  // where the descriptions start
+
 }  // namespace
+
+const std::string& Usage() {
+  static const std::string text =
+      std::string(UsageHead()) + sim::FlightFlagsHelp(kHelpColumn) + UsageTail();
+  return text;
+}
 
 std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std::string* error) {
   ViewerOptions o;
@@ -89,23 +97,16 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
       *help = true;
       return o;
     }
+    // the flight's own flags mean what they mean to glider-run
+    const sim::FlagParse flight_flag = sim::ParseFlightFlag(argc, argv, &i, &o.flight, error);
+    if (flight_flag == sim::FlagParse::kError) return std::nullopt;
+    if (flight_flag == sim::FlagParse::kDone) continue;
     if (a == "--schedule") {
       o.schedule_path = next();
     } else if (a == "--replay") {
       o.replay_path = next();
     } else if (a == "--log") {
       o.log_path = next();
-    } else if (a == "--current") {
-      double v[3];
-      const std::string s = next();
-      char tail;
-      if (std::sscanf(s.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3 ||
-          !std::isfinite(v[0] + v[1] + v[2]) || v[0] < 0) {
-        return fail("--current needs VC,ALPHA_C_DEG,BETA_C_DEG with VC >= 0, not '" + s + "'");
-      }
-      o.current_mps = v[0];
-      o.current_alpha_deg = v[1];
-      o.current_beta_deg = v[2];
     } else if (a == "--device") {
       o.device = next();
       if (o.device != "keyboard" && o.device != "gamepad" && o.device != "spacemouse" &&
@@ -144,7 +145,7 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
       o.origin_lat = lat;
       o.origin_lon = lon;
     } else if (a == "--marks") {
-      if (!ParseNumber(next(), &o.mark_spacing) || !(o.mark_spacing > 0)) {
+      if (!sim::ParseNumber(next(), &o.mark_spacing) || !(o.mark_spacing > 0)) {
         return fail("--marks must be a positive distance in metres");
       }
     } else if (a == "--models") {

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "sim/flight.h"
+
 namespace glider::viewer {
 
 struct ViewerOptions {
@@ -22,8 +24,8 @@ struct ViewerOptions {
   std::string map_path;                   // georeference sidecar (.map); "none" for no map
   std::optional<double> origin_lat, origin_lon;  // where local (0, 0) lies on Earth
   std::string models_dir;                 // where the model chooser looks
-  std::optional<double> current_mps;      // initial current, paper form
-  double current_alpha_deg = 0, current_beta_deg = 0;
+  sim::FlightOptions flight;              // --dt, --current, --depth0, --heading,
+                                          // --start-at-rest, --current-ramp (as glider-run's)
   std::string device = "keyboard";        // keyboard, gamepad, spacemouse, falcon, falcon-emulator
   std::string mapping_path;               // axis mapping file (default: the device's defaults)
   std::string firmware_path;              // Falcon firmware image (the user's own file)
@@ -33,7 +35,7 @@ struct ViewerOptions {
 };
 
 // the usage text
-const char* Usage();
+const std::string& Usage();
 
 // parses argv; nullopt with a message on a usage error, and `help` set for --help
 std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std::string* error);

@@ -37,10 +37,6 @@ std::unique_ptr<Session> Session::Create(const std::string& model_path,
     }
     s->replay_ = std::move(*rows);
   }
-  sim::FlightOptions flight_options;
-  flight_options.current_mps = options.current_mps;
-  flight_options.current_alpha_deg = options.current_alpha_deg;
-  flight_options.current_beta_deg = options.current_beta_deg;
   std::optional<sim::Schedule> schedule;
   if (!options.schedule_path.empty()) {
     schedule = sim::Schedule::Load(options.schedule_path, error);
@@ -49,7 +45,7 @@ std::unique_ptr<Session> Session::Create(const std::string& model_path,
   // without a schedule the Flight still sets the initial conditions and the current, and
   // checks every step for divergence
   s->scheduled_ = schedule.has_value();
-  s->flight_ = sim::Flight::Create(s->m_.get(), s->d_.get(), schedule, flight_options, error);
+  s->flight_ = sim::Flight::Create(s->m_.get(), s->d_.get(), schedule, options.flight, error);
   if (!s->flight_) return nullptr;
   // the plan and side views look from far away: push the far clipping plane out
   s->m_->vis.map.zfar = std::max(s->m_->vis.map.zfar, static_cast<float>(5000 / s->m_->stat.extent));

@@ -49,6 +49,13 @@ class Session {
   // back to the initial conditions; the track, marks and plots start again; false with a
   // message (the session then failed) if MuJoCo failed at the initial state
   bool Reset(std::string* error);
+  // a new target for the current (the panel's set point): the flight ramps to it over its
+  // current_ramp_s; false with a message on a bad set point
+  bool SetCurrent(const sim::CurrentSetPoint& c, std::string* error) {
+    return flight_->SetCurrent(c.mps, c.alpha_deg, c.beta_deg, error);
+  }
+  // where the current is going (after Reset: the initial current)
+  const sim::CurrentSetPoint& current_target() const { return flight_->current_target(); }
   // after Advance: the pilot's state now, recorded in the track, marks and plots
   const sim::GliderState& state() const { return state_; }
   // ends the log (committing what was flown); false with a message if it cannot be written

@@ -49,8 +49,8 @@ TEST(ViewerOptions, ReadsFlagsAndRejectsBadOnes) {
                  &error);
   ASSERT_TRUE(o) << error;
   EXPECT_EQ(o->model_path, "m.xml");
-  EXPECT_DOUBLE_EQ(*o->current_mps, 0.3);
-  EXPECT_DOUBLE_EQ(o->current_beta_deg, -20);
+  EXPECT_DOUBLE_EQ(*o->flight.current_mps, 0.3);
+  EXPECT_DOUBLE_EQ(o->flight.current_beta_deg, -20);
   EXPECT_DOUBLE_EQ(*o->origin_lon, -90.25);
   EXPECT_TRUE(o->force_feedback);
   EXPECT_EQ(o->emulator_unplug_ms, 100);
@@ -61,8 +61,14 @@ TEST(ViewerOptions, ReadsFlagsAndRejectsBadOnes) {
       {{"a.xml", "b.xml"}, "one model only"},
       {{"m.xml", "--frames"}, "--frames needs a value"},
       {{"m.xml", "--frames", "0"}, "--frames must be >= 1"},
-      {{"m.xml", "--current", "-1,0,0"}, "VC >= 0"},
-      {{"m.xml", "--current", "0.1,inf,0"}, "--current needs"},
+      {{"m.xml", "--current", "-1,0,0"}, "--current: the intensity cannot be negative"},
+      {{"m.xml", "--current", "0.1,inf,0"}, "is not VC,ALPHA_C_DEG,BETA_C_DEG"},
+      {{"m.xml", "--dt", "0"}, "--dt must be in (0, 1] s"},
+      {{"m.xml", "--dt"}, "--dt needs seconds"},
+      {{"m.xml", "--depth0", "-3"}, "--depth0 cannot be negative"},
+      {{"m.xml", "--heading", "north"}, "--heading: 'north' is not a number"},
+      {{"m.xml", "--current-ramp", "-1"}, "--current-ramp cannot be negative"},
+      {{"m.xml", "--current-ramp", "inf"}, "--current-ramp: 'inf' is not a number"},
       {{"m.xml", "--origin", "91,0"}, "--origin needs"},
       {{"m.xml", "--marks", "-5"}, "--marks must be"},
       {{"m.xml", "--width", "100"}, "at least 640 x 480"},
@@ -77,6 +83,28 @@ TEST(ViewerOptions, ReadsFlagsAndRejectsBadOnes) {
     error.clear();
     EXPECT_FALSE(Parse(args, &error)) << message;
     EXPECT_NE(error.find(message), std::string::npos) << error;
+  }
+}
+
+TEST(ViewerOptions, FlightFlagsAreGliderRuns) {
+  std::string error;
+  auto o = Parse({"m.xml", "--heading", "90", "--depth0", "4.5", "--dt", "0.05",
+                  "--start-at-rest", "--current-ramp", "0"},
+                 &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_DOUBLE_EQ(*o->flight.heading_deg, 90);
+  EXPECT_DOUBLE_EQ(*o->flight.depth0, 4.5);
+  EXPECT_DOUBLE_EQ(*o->flight.dt, 0.05);
+  EXPECT_TRUE(o->flight.start_at_rest);
+  EXPECT_DOUBLE_EQ(o->flight.current_ramp_s, 0);
+  // the defaults: with the water, the 30 s ramp
+  o = Parse({"m.xml"}, &error);
+  ASSERT_TRUE(o) << error;
+  EXPECT_FALSE(o->flight.start_at_rest);
+  EXPECT_DOUBLE_EQ(o->flight.current_ramp_s, 30);
+  for (const char* flag : {"--heading DEG", "--depth0 M", "--dt S", "--start-at-rest",
+                           "--current-ramp S", "--current VC,ALPHA_C_DEG,BETA_C_DEG"}) {
+    EXPECT_NE(Usage().find(flag), std::string::npos) << flag;
   }
 }
 
