@@ -50,6 +50,8 @@ glider_flight* glider_flight_create(mjModel* m, mjData* d, const char* schedule_
     }
     if (o->has_depth0) options.depth0 = o->depth0;
     if (o->has_heading) options.heading_deg = o->heading_deg;
+    if (o->has_current_ramp) options.current_ramp_s = o->current_ramp_s;
+    options.start_at_rest = o->start_at_rest != 0;
   }
   auto flight = glider::sim::Flight::Create(m, d, schedule, options, &message);
   if (!flight) {
@@ -75,6 +77,25 @@ int glider_flight_step(glider_flight* f, char* error, int error_size) {
   if (f->flight->Step(&message)) return 1;
   CopyError(message, error, error_size);
   return 0;
+}
+
+int glider_flight_set_current(glider_flight* f, double vc, double alpha_deg, double beta_deg,
+                              char* error, int error_size) {
+  if (!f) return 0;
+  std::string message;
+  if (f->flight->SetCurrent(vc, alpha_deg, beta_deg, &message)) return 1;
+  CopyError(message, error, error_size);
+  return 0;
+}
+
+int glider_flight_current_target(const glider_flight* f, double* vc, double* alpha_deg,
+                                 double* beta_deg) {
+  if (!f) return 0;
+  const glider::sim::CurrentSetPoint& c = f->flight->current_target();
+  if (vc) *vc = c.mps;
+  if (alpha_deg) *alpha_deg = c.alpha_deg;
+  if (beta_deg) *beta_deg = c.beta_deg;
+  return 1;
 }
 
 int glider_flight_state(const glider_flight* f, double* out, int n) {

@@ -21,6 +21,10 @@ typedef struct {
   double depth0; /* m */
   int has_heading;
   double heading_deg; /* compass */
+  /* appended after the first release: zero them (memset) for the defaults */
+  int has_current_ramp;
+  double current_ramp_s; /* s a change of the current's target takes (default 30; 0: at once) */
+  int start_at_rest;     /* 1: at rest over ground; 0: drifting with the current (default) */
 } glider_flight_options;
 
 /* a flight of the model's glider through a schedule file (NULL: none); NULL on error, with
@@ -34,6 +38,13 @@ int glider_flight_reset(glider_flight* f, char* error, int error_size);
 /* one step; 1 on success, 0 if the flight failed (MuJoCo error, divergence, crush depth; the
    message in error); a failed flight fails every step until reset */
 int glider_flight_step(glider_flight* f, char* error, int error_size);
+/* a new target for the current (paper form: V_c m/s from 0 to 10, alpha_c and beta_c in deg):
+   the current ramps to it from its present value; 1 on success, 0 with the message in error */
+int glider_flight_set_current(glider_flight* f, double vc, double alpha_deg, double beta_deg,
+                              char* error, int error_size);
+/* the current's target, paper form (any pointer may be NULL); 0 without a flight */
+int glider_flight_current_target(const glider_flight* f, double* vc, double* alpha_deg,
+                                 double* beta_deg);
 /* the run-CSV row of the current state into out (n >= glider_run_ncolumns()) */
 int glider_flight_state(const glider_flight* f, double* out, int n);
 /* last time of the schedule, s (0 without one) */
