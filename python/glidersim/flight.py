@@ -16,7 +16,9 @@ class _Options(ctypes.Structure):
                 ("has_current", ctypes.c_int), ("current_mps", ctypes.c_double),
                 ("current_alpha_deg", ctypes.c_double), ("current_beta_deg", ctypes.c_double),
                 ("has_depth0", ctypes.c_int), ("depth0", ctypes.c_double),
-                ("has_heading", ctypes.c_int), ("heading_deg", ctypes.c_double)]
+                ("has_heading", ctypes.c_int), ("heading_deg", ctypes.c_double),
+                ("has_current_ramp", ctypes.c_int), ("current_ramp_s", ctypes.c_double),
+                ("start_at_rest", ctypes.c_int)]
 
 
 def _library():
@@ -38,6 +40,10 @@ def _library():
                                         ctypes.POINTER(ctypes.c_long), cp, ip]
         lib.glider_flight_step.restype = ip
         lib.glider_flight_step.argtypes = [vp, cp, ip]
+        lib.glider_flight_set_current.restype = ip
+        lib.glider_flight_set_current.argtypes = [vp, dp, dp, dp, cp, ip]
+        lib.glider_flight_current_target.restype = ip
+        lib.glider_flight_current_target.argtypes = [vp] + [ctypes.POINTER(dp)] * 3
         lib.glider_flight_state.restype = ip
         lib.glider_flight_state.argtypes = [vp, ctypes.POINTER(dp), ip]
         lib.glider_flight_schedule_end.restype = dp
@@ -99,12 +105,14 @@ class Flight:
     """One glider flown through a schedule (a glider-run schedule CSV, or None).
 
     Keyword options mirror glider-run's flags: dt (s), current=(V_c m/s, alpha_c deg,
-    beta_c deg), depth0 (m), heading (deg). Bad input raises ValueError naming the file,
-    line and column.
+    beta_c deg), depth0 (m), heading (deg), start_at_rest (--start-at-rest: at rest over
+    ground instead of drifting with the current), current_ramp (--current-ramp: seconds a
+    change of the current's target takes, default 30, 0 at once). Bad input raises ValueError
+    naming the file, line and column.
     """
 
     def __init__(self, model, data, schedule=None, dt=None, current=None, depth0=None,
-                 heading=None):
+                 heading=None, start_at_rest=False, current_ramp=None):
         self._f = None
         self._lib = _library()
         _check_pair(model, data)
@@ -126,6 +134,11 @@ class Flight:
             o.has_depth0, o.depth0 = 1, _finite("depth0", depth0)
         if heading is not None:
             o.has_heading, o.heading_deg = 1, _finite("heading", heading)
+        if current_ramp is not None:
+            o.has_current_ramp, o.current_ramp_s = 1, _finite("current_ramp", current_ramp)
+        if not isinstance(start_at_rest, (bool, np.bool_)):
+            raise ValueError(f"start_at_rest must be True or False, got {start_at_rest!r}")
+        o.start_at_rest = int(start_at_rest)
         err = ctypes.create_string_buffer(1024)
         path = os.fspath(schedule).encode() if schedule is not None else None
         self._f = self._lib.glider_flight_create(model._address, data._address, path,
@@ -168,6 +181,24 @@ class Flight:
         err = ctypes.create_string_buffer(1024)
         if not self._lib.glider_flight_step(self._handle(), err, len(err)):
             raise FlightError(err.value.decode())
+
+    def set_current(self, vc, alpha_c_deg, beta_c_deg):
+        """A new target for the current (paper form: V_c m/s from 0 to 10, alpha_c and beta_c
+        in deg): from its present value the current ramps to it over current_ramp seconds.
+        Writing model.opt.wind directly instead changes the current at once."""
+        values = (_finite("current intensity", vc), _finite("current alpha_c", alpha_c_deg),
+                  _finite("current beta_c", beta_c_deg))
+        err = ctypes.create_string_buffer(512)
+        if not self._lib.glider_flight_set_current(self._handle(), *values, err, len(err)):
+            raise ValueError(err.value.decode())
+
+    @property
+    def current_target(self):
+        """Where the current is going: (V_c m/s, alpha_c deg, beta_c deg); model.opt.wind holds
+        the current now (world east, north, up)."""
+        out = [ctypes.c_double() for _ in range(3)]
+        self._lib.glider_flight_current_target(self._handle(), *(ctypes.byref(x) for x in out))
+        return tuple(x.value for x in out)
 
     def state(self):
         """The current state as a dict of the run CSV's columns."""

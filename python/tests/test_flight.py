@@ -64,6 +64,62 @@ def test_python_steps_match_glider_run(tmp_path):
     assert cli[-1, header.index("speed")] > 0.1
 
 
+def test_flight_starts_with_the_water_or_at_rest():
+    model = glidersim.load_model(SLOCUM)
+    hull = model.body("hull").id
+    dof = model.jnt_dofadr[model.body_jntadr[hull]]
+    data = mujoco.MjData(model)
+    glidersim.Flight(model, data, current=(0.2, 0, 90))  # towards the east
+    np.testing.assert_allclose(model.opt.wind, [0.2, 0, 0], atol=1e-15)
+    np.testing.assert_array_equal(data.qvel[dof:dof + 3], model.opt.wind)
+    np.testing.assert_array_equal(data.qvel[dof + 3:dof + 6], 0)
+    data = mujoco.MjData(model)
+    glidersim.Flight(model, data, current=(0.2, 0, 90), start_at_rest=True)
+    np.testing.assert_array_equal(data.qvel[dof:dof + 3], 0)
+
+
+def test_set_current_ramps_over_current_ramp_seconds():
+    model = glidersim.load_model(SLOCUM)
+    data = mujoco.MjData(model)
+    flight = glidersim.Flight(model, data, current_ramp=10)
+    assert flight.current_target == (0, 0, 0)
+    flight.set_current(0.3, 0, 90)  # east, from still water
+    assert flight.current_target == (0.3, 0, 90)
+    np.testing.assert_array_equal(model.opt.wind, 0)  # no jump
+    for _ in range(500):
+        flight.step()
+    assert model.opt.wind[0] == pytest.approx(0.3 * data.time / 10, abs=1e-12)
+    assert data.time == pytest.approx(5)
+    for _ in range(600):
+        flight.step()
+    np.testing.assert_allclose(model.opt.wind, [0.3, 0, 0], atol=1e-15)
+    # at once with 0; a reset goes back to the initial current (a new model: the current a
+    # flight leaves in opt.wind is that model's own current for the next)
+    model = glidersim.load_model(SLOCUM)
+    instant = glidersim.Flight(model, mujoco.MjData(model), current_ramp=0)
+    instant.set_current(0.1, 180, 0)
+    np.testing.assert_allclose(model.opt.wind, [0, -0.1, 0], atol=1e-15)
+    instant.reset()
+    assert instant.current_target == (0, 0, 0)
+    np.testing.assert_array_equal(model.opt.wind, 0)
+
+
+def test_python_options_match_glider_runs_flags(tmp_path):
+    # a current turned on mid-run, from rest over ground, with a 15 s ramp: both front ends agree
+    schedule = write(tmp_path, "gust.csv", "t,current_mps,current_beta_deg,pitch_deg,mb_kg\n"
+                     "0,0,90,0,0\n10,0,90,0,0\n10.01,0.2,90,-10,0.1\n60,0.2,90,-20,0.2\n")
+    out = tmp_path / "run.csv"
+    subprocess.run([RUNNER, SLOCUM, "--schedule", str(schedule), "--out", str(out),
+                    "--current", "0.05,180,0", "--start-at-rest", "--current-ramp", "15",
+                    "--quiet"], check=True)
+    _, cli = read_run_csv(out)
+    model = glidersim.load_model(SLOCUM)
+    flight = glidersim.Flight(model, mujoco.MjData(model), schedule, current=(0.05, 180, 0),
+                              start_at_rest=True, current_ramp=15)
+    np.testing.assert_allclose(np.array(flight.run().tolist()), cli, rtol=1e-8, atol=1e-9)
+    assert cli[0, 13] == 0  # v_north: at rest over ground in the 0.05 m/s current
+
+
 def test_run_and_run_csv_agree(tmp_path):
     model = glidersim.load_model(SLOCUM)
     schedule = glidersim.repo_path("missions", "paper_cycle.csv")

@@ -73,12 +73,32 @@ def test_calls_after_close_raise_not_a_segfault():
     (dict(depth0=float("nan")), "depth0 must be finite"),
     (dict(depth0=500), "initial depth 500 m is out of range"),
     (dict(heading="north"), "heading must be a number"),
+    (dict(current_ramp=-1), "current ramp -1 s must be a finite number of seconds >= 0"),
+    (dict(current_ramp=float("nan")), "current_ramp must be finite"),
+    (dict(current_ramp="slow"), "current_ramp must be a number"),
+    (dict(start_at_rest="yes"), "start_at_rest must be True or False"),
 ])
 def test_bad_options_raise_value_error(kwargs, message):
     m = glidersim.load_model(SLOCUM)
     with pytest.raises(ValueError) as e:
         glidersim.Flight(m, mujoco.MjData(m), **kwargs)
     assert message in str(e.value)
+
+
+@pytest.mark.parametrize("args, message", [
+    ((-0.1, 0, 0), "current intensity -0.1 m/s is out of range: ocean currents are 0 to 10"),
+    ((11, 0, 0), "current intensity 11 m/s is out of range"),
+    ((float("nan"), 0, 0), "current intensity must be finite"),
+    ((0.1, float("inf"), 0), "current alpha_c must be finite"),
+    ((0.1, 0, "east"), "current beta_c must be a number"),
+])
+def test_bad_set_current_raises_value_error_and_changes_nothing(args, message):
+    m = glidersim.load_model(SLOCUM)
+    f = glidersim.Flight(m, mujoco.MjData(m), current=(0.1, 0, 0))
+    with pytest.raises(ValueError) as e:
+        f.set_current(*args)
+    assert message in str(e.value)
+    assert f.current_target == (0.1, 0, 0)
 
 
 def test_a_nan_current_set_mid_run_is_a_flight_error():
