@@ -3,6 +3,7 @@ import os
 import subprocess
 import sys
 
+import mujoco
 import pytest
 
 import glidersim
@@ -26,6 +27,33 @@ def test_viewer_opens_and_steps_with_plugin():
     sensors = [float(x) for x in r.stdout.split("sensors:")[1].split()]
     assert len(sensors) == 7
     assert sensors[5] == 1 and sensors[6] == 1000
+
+
+@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display (run under xvfb-run)")
+def test_viewer_starts_with_the_water_unless_at_rest(tmp_path):
+    model = tmp_path / "slocum_in_current.xml"
+    text = open(SLOCUM).read()
+    assert text.count('wind="0 0 0"') == 1
+    model.write_text(text.replace('wind="0 0 0"', 'wind="0.1 -0.2 0"'))
+
+    def start_velocity(*args):
+        r = launcher(str(model), "--steps", "2", *args)
+        assert r.returncode == 0, r.stderr
+        return [float(x) for x in r.stdout.split("start velocity:")[1].split(",")[0].split()]
+
+    assert start_velocity() == [0.1, -0.2, 0]
+    assert start_velocity("--start-at-rest") == [0, 0, 0]
+
+
+def test_hull_is_found_by_its_plugin_instance():
+    import glidersim.view as view
+    model = glidersim.load_model(SLOCUM)
+    dof = view.hull_velocity_address(model)
+    assert dof == model.jnt_dofadr[model.body_jntadr[model.body("hull").id]]
+    bare = mujoco.MjModel.from_xml_string("<mujoco><worldbody><body><freejoint/>"
+                                          "<geom size='.1'/></body></worldbody></mujoco>")
+    assert view.hull_velocity_address(bare) is None
+    assert view.initial_data(bare).qvel.tolist() == [0] * 6
 
 
 def test_bad_model_path_exits_two():
