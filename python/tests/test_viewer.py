@@ -122,7 +122,18 @@ def test_bad_inputs_exit_two(tmp_path):
     script.write_text("# comment\n3 key UP\n5 press X\n")
     assert "bad.script:3: unknown event 'press'" in fails(SLOCUM, "--script", str(script))
     assert "--origin needs LAT,LON" in fails(SLOCUM, "--origin", "95,25")
-    assert "--current needs" in fails(SLOCUM, "--current", "0.5,nan,0")
+    assert "--current: '0.5,nan,0' is not VC,ALPHA_C_DEG,BETA_C_DEG" in fails(
+        SLOCUM, "--current", "0.5,nan,0")
+    # the flight's flags are glider-run's, refused with its words
+    assert "--heading: 'east' is not a number" in fails(SLOCUM, "--heading", "east")
+    assert "--depth0 cannot be negative" in fails(SLOCUM, "--depth0", "-2")
+    assert "initial depth 1000 m is out of range" in fails(SLOCUM, "--depth0", "1000")
+    assert "--dt must be in (0, 1] s" in fails(SLOCUM, "--dt", "2")
+    assert "larger than this glider's accuracy limit, 0.25 s" in fails(SLOCUM, "--dt", "0.5")
+    assert "--dt needs seconds" in fails(SLOCUM, "--dt")
+    assert "--current-ramp cannot be negative" in fails(SLOCUM, "--current-ramp", "-5")
+    assert "--current-ramp: 'nan' is not a number" in fails(SLOCUM, "--current-ramp", "nan")
+    assert "unknown option --start-at-rest=1" in fails(SLOCUM, "--start-at-rest=1")
     mapping = tmp_path / "bad.map"
     mapping.write_text("axis y bladder position dead_zone=2\n")
     assert "bad.map:1:" in fails(SLOCUM, "--mapping", str(mapping))
@@ -139,6 +150,49 @@ def test_logged_flight_is_glider_runs_csv(tmp_path):
     subprocess.run([RUNNER, SLOCUM, "--schedule", CYCLE, "--duration", "150", "--out", str(run),
                     "--quiet"], check=True)
     assert log.read_text() == run.read_text()
+
+
+@needs_display
+def test_schedule_flies_the_same_in_both_front_ends(tmp_path):
+    # the README's Table 5 mission: the paper's cycle in a 0.12 m/s current, heading north
+    mission = glidersim.repo_path("missions", "paper_cycle_current.csv")
+    log = tmp_path / "viewer.csv"
+    viewer(tmp_path, "--schedule", mission, "--heading", "0", "--log", str(log), "--frames", "60",
+           "--steps-per-frame", "1000")  # 600 s at the model's 0.01 s
+    run = tmp_path / "run.csv"
+    subprocess.run([RUNNER, SLOCUM, "--schedule", mission, "--heading", "0", "--out", str(run),
+                    "--quiet"], check=True)
+    ours, theirs = read_log(log), read_log(run)
+    assert len(ours) == len(theirs) == 601
+    for a, b in zip(ours, theirs):  # they step identically: the same to round-off
+        assert a == pytest.approx(b, rel=1e-12, abs=1e-12), a["t"]
+    assert max(r["depth"] for r in ours) == pytest.approx(max(r["depth"] for r in theirs),
+                                                          abs=1e-9)
+    for k in ("north", "east"):
+        assert ours[-1][k] == pytest.approx(theirs[-1][k], abs=1e-9)
+    # and it is the paper's flight, not a tumble: heading north, deep, wings level
+    assert ours[0]["heading_deg"] == pytest.approx(0, abs=1e-9)
+    assert max(r["depth"] for r in ours) > 70
+    assert max(abs(r["roll_deg"]) for r in ours) < 1
+
+
+@needs_display
+def test_flight_flags_set_the_start(tmp_path):
+    def first_rows(*args):
+        log = tmp_path / "start.csv"
+        viewer(tmp_path, "--log", str(log), "--frames", "2", "--steps-per-frame", "20",
+               "--current", "0.1,180,0", *args, name="start")
+        return read_log(log)
+
+    rows = first_rows("--heading", "30", "--depth0", "12.5", "--dt", "0.05", "--current-ramp",
+                      "5")
+    assert rows[0]["heading_deg"] == pytest.approx(30, abs=1e-9)
+    assert rows[0]["depth"] == pytest.approx(12.5, abs=1e-9)
+    assert rows[0]["v_north"] == pytest.approx(-0.1, abs=1e-9)  # drifting with the water
+    assert [r["t"] for r in rows] == [0, 1, 2]  # 40 steps of 0.05 s, a row a second
+    rows = first_rows("--start-at-rest")
+    assert rows[0]["v_north"] == 0
+    assert rows[0]["speed"] == pytest.approx(0.1, abs=1e-9)  # the water flows past
 
 
 @needs_display
@@ -329,21 +383,50 @@ def test_right_drag_is_a_stick_for_the_battery(tmp_path):
     assert rrx[-1] == pytest.approx(rrx[-20], abs=2e-4)  # and it stays put once released
 
 
+def water_ned(row):
+    """the water's velocity (north, east, down) in a run-CSV row: the ground velocity less the
+    flow through the water (u, v, w, body FRD) turned into NED by the attitude"""
+    phi, th, psi = (np.radians(row[k]) for k in ("roll_deg", "pitch_deg", "heading_deg"))
+    cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(th), np.sin(th), np.cos(psi), np.sin(psi)
+    r_nb = np.array([[cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
+                     [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
+                     [-st, ct * sf, ct * cf]])
+    ground = np.array([row["v_north"], row["v_east"], row["v_down"]])
+    return ground - r_nb @ np.array([row["u"], row["v"], row["w"]])
+
+
 @needs_display
-def test_current_panel_sets_the_current_while_running(tmp_path):
+def test_current_panel_ramps_the_current_while_running(tmp_path):
     _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
     x, y, w, h = lay["ui"]["Current:Speed (m/s)"]
     log = tmp_path / "drift.csv"
-    # a click at the slider's middle asks for about 0.5 m/s; alpha_c = beta_c = 0: due north
-    viewer(tmp_path, "--frames", "100", "--steps-per-frame", "100", "--log", str(log),
+    # a click at the slider's middle at t = 10 s asks for about 0.5 m/s; alpha_c = beta_c = 0:
+    # due north; the water ramps there over the default 30 s
+    viewer(tmp_path, "--frames", "60", "--steps-per-frame", "100", "--log", str(log),
            script=[f"10 click {x + w // 2} {y + h // 2}"], name="drift")
-    rows = read_log(log)
-    before = [r for r in rows if r["t"] < 9]
-    after = [r for r in rows if r["t"] > 40]
-    assert all(abs(r["v_north"]) < 1e-6 for r in before)
-    assert all(0.4 < r["v_north"] < 0.6 for r in after)  # carried north with the water
-    # the beam-on gust sets the glider gliding through the water; drag slows that down
-    assert after[-1]["speed"] < 0.6 * after[0]["speed"]
+    rows = {round(r["t"]): r for r in read_log(log)}
+    water = {t: water_ned(r) for t, r in rows.items()}
+    target = water[59][0]
+    assert 0.4 < target < 0.6
+    assert all(np.allclose(water[t], 0, atol=1e-9) for t in range(10))
+    for t in (11, 17, 25, 32, 39):  # linear from t = 10 s, no jump
+        assert water[t][0] == pytest.approx(target * (t - 10) / 30, abs=1e-6), t
+    assert all(water[t][0] == pytest.approx(target, abs=1e-9) for t in range(41, 60))
+    assert all(abs(water[t][1]) < 1e-9 and abs(water[t][2]) < 1e-9 for t in water)
+    # and the water carries the glider north (how closely it follows is the plugin's physics)
+    assert rows[59]["v_north"] > 0.05
+
+
+@needs_display
+def test_current_panel_change_is_at_once_with_ramp_zero(tmp_path):
+    _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
+    x, y, w, h = lay["ui"]["Current:Speed (m/s)"]
+    log = tmp_path / "gust.csv"
+    viewer(tmp_path, "--frames", "14", "--steps-per-frame", "100", "--log", str(log),
+           "--current-ramp", "0", script=[f"10 click {x + w // 2} {y + h // 2}"], name="gust")
+    rows = {round(r["t"]): r for r in read_log(log)}
+    assert np.allclose(water_ned(rows[10]), 0, atol=1e-9)
+    assert 0.4 < water_ned(rows[11])[0] == pytest.approx(water_ned(rows[13])[0], abs=1e-6)
 
 
 def select_option(rect, index):
