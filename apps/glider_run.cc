@@ -25,7 +25,9 @@ options:
                         after the last row
   --duration S          simulated time in s (default: the schedule's last t, or 600)
 )";
-constexpr const char* kUsageTail = R"(  --out RUN.csv         output file (default: - for standard output)
+// after the flight's own flags (sim/flight_flags.h)
+constexpr const char* kUsageTail =
+    R"(  --out RUN.csv         output file (default: - for standard output)
   --log-interval S      time between logged rows in s (default 1)
   --quiet               no progress on standard error
   --help                this text

@@ -227,8 +227,7 @@ bool Flight::Reset(std::string* error) {
     current_target_ = CurrentSetPointOf(model_wind_);
     current_.Jump(model_wind_, t0);
   }
-  for (int i = 0; i < 3; ++i) m_->opt.wind[i] = current_.At(t0)[i];
-  wind_written_ = Wind(m_);
+  WriteCurrentAt(t0);
   if (!GuardedCall(m_->nkey > 0 ? +[](const mjModel* m, mjData* d) { mj_resetDataKeyframe(m, d, 0); }
                                 : +[](const mjModel* m, mjData* d) { mj_resetData(m, d); },
                    m_, d_, error)) {
@@ -305,8 +304,8 @@ void Flight::SetTarget(const CurrentSetPoint& c) {
   current_.Retarget(CurrentEnu(c), d_->time);
 }
 
-void Flight::WriteCurrent() {
-  const physics::Vec3 w = current_.At(d_->time);
+void Flight::WriteCurrentAt(double t) {
+  const physics::Vec3 w = current_.At(t);
   for (int i = 0; i < 3; ++i) m_->opt.wind[i] = w[i];
   wind_written_ = w;
 }
@@ -315,7 +314,7 @@ bool Flight::SetCurrent(double mps, double alpha_deg, double beta_deg, std::stri
   if (!CheckCurrent(mps, alpha_deg, beta_deg, error)) return false;
   AdoptOutsideCurrent();  // a ramp starts from the current as it is now
   SetTarget({mps, alpha_deg, beta_deg});
-  WriteCurrent();
+  WriteCurrentAt(d_->time);
   return true;
 }
 
@@ -357,7 +356,7 @@ bool Flight::Step(std::string* error) {
   }
   AdoptOutsideCurrent();
   ApplySchedule();
-  WriteCurrent();
+  WriteCurrentAt(d_->time);
   const double act_before = BladderActivation();
   const int bad_before = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                          d_->warning[mjWARN_BADQPOS].number;
@@ -373,7 +372,7 @@ bool Flight::Step(std::string* error) {
     *error = failed_;
     return false;
   }
-  WriteCurrent();  // the current at the new time, for whoever reads opt.wind between steps
+  WriteCurrentAt(d_->time);  // the current now, for whoever reads opt.wind between steps
   const int bad_after = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
                         d_->warning[mjWARN_BADQPOS].number;
   bool ok = bad_after == bad_before;

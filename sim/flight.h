@@ -27,7 +27,9 @@ struct FlightOptions {
   bool start_at_rest = false;         // start at rest over ground, not drifting with the water
   double current_ramp_s = 30;         // s a change of the current's target takes (linear; 0:
                                       // at once): a pilot sees a new current within half a
-                                      // minute, and 0.3 m/s accelerates the water 0.01 m/s^2
+                                      // minute, and 0.3 m/s accelerates the water 0.01 m/s^2;
+                                      // a schedule's current that changes every step lags its
+                                      // values by about this much
   PitchGains pitch;                   // autopilot gains
   bool enforce_max_timestep = true;   // refuse timesteps beyond the model's max_timestep (the
                                       // benchmarks that measure that limit switch it off)
@@ -88,7 +90,7 @@ class Flight {
   // is the current from now on, at once, and the model's own for a Reset
   void AdoptOutsideCurrent();
   void SetTarget(const CurrentSetPoint& c);  // a new target from now on
-  void WriteCurrent();                       // opt.wind from the ramp at d->time
+  void WriteCurrentAt(double t);             // opt.wind from the ramp at time t
 
   mjModel* m_;
   mjData* d_;

@@ -192,8 +192,9 @@ TEST(Runner, CurrentRampFlagTimesAScheduledChange) {
              by_default = fly("");
   ASSERT_EQ(ramped.size(), 62u);  // header, t = 0 .. 60
   std::printf("water east at 15, 20, 30 s: %.4f %.4f %.4f m/s (20 s ramp), %.4f m/s at 20 s "
-              "(default), %.4f m/s at 11 s (at once)\n", WaterNed(ramped, 16)[1], WaterNed(ramped, 21)[1],
-              WaterNed(ramped, 31)[1], WaterNed(by_default, 21)[1], WaterNed(at_once, 12)[1]);
+              "(default), %.4f m/s at 11 s (at once)\n", WaterNed(ramped, 16)[1],
+              WaterNed(ramped, 21)[1], WaterNed(ramped, 31)[1], WaterNed(by_default, 21)[1],
+              WaterNed(at_once, 12)[1]);
   EXPECT_NEAR(WaterNed(ramped, 10)[1], 0, 1e-9);
   EXPECT_NEAR(WaterNed(ramped, 16)[1], 0.05, 2e-3);
   EXPECT_NEAR(WaterNed(ramped, 21)[1], 0.1, 2e-3);

@@ -387,7 +387,8 @@ def water_ned(row):
     """the water's velocity (north, east, down) in a run-CSV row: the ground velocity less the
     flow through the water (u, v, w, body FRD) turned into NED by the attitude"""
     phi, th, psi = (np.radians(row[k]) for k in ("roll_deg", "pitch_deg", "heading_deg"))
-    cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(th), np.sin(th), np.cos(psi), np.sin(psi)
+    cf, sf, ct, st = np.cos(phi), np.sin(phi), np.cos(th), np.sin(th)
+    cp, sp = np.cos(psi), np.sin(psi)
     r_nb = np.array([[cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
                      [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
                      [-st, ct * sf, ct * cf]])
