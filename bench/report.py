@@ -278,7 +278,7 @@ def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_jso
               f"{mem['arena_bytes'] / 1024:.0f} KiB arena (`<size memory>` in the model); "
               f"resident memory grows by {mem['rss_per_glider_kb']:.0f} KB per glider when 1000 are "
               f"made, most of it MuJoCo's own per-`mjData` allocation (the bare model measures the "
-              f"same). The plugin keeps 13 numbers of state per glider in `plugin_state` and an "
+              f"same). The plugin keeps 16 numbers of state per glider in `plugin_state` and an "
               f"instance object of about 1 KB. The model ({mem['model_bytes'] / 1024:.0f} KiB) is "
               "shared.", ""]
     lines += pilot_sections(io_json, viewer_json)

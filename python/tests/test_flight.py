@@ -154,3 +154,26 @@ def test_example_script_runs():
     script = glidersim.repo_path("python", "examples", "fly_dive.py")
     out = subprocess.run([os.sys.executable, script], check=True, capture_output=True, text=True)
     assert "max depth" in out.stdout
+
+
+@pytest.mark.parametrize("ramp", [0, None])
+def test_a_beam_gust_mid_dive_carries_the_glider_without_a_tumble(ramp):
+    # issue 12: a 0.3 m/s beam gust mid-run once rolled the glider -65 deg and swung it from
+    # north to 101 deg. At once (ramp 0: the water's acceleration is an impulse that carries the
+    # hull along) or over the default ramp, it now drifts off with the water, upright
+    schedule = os.path.join(glidersim.repo_path("missions"), "paper_cycle.csv")
+    model = glidersim.load_model(SLOCUM)
+    data = mujoco.MjData(model)
+    flight = glidersim.Flight(model, data, schedule=schedule, heading=0, current_ramp=ramp)
+    while data.time < 200:
+        flight.step()
+    flight.set_current(0.3, 0, 90)
+    worst_roll, worst_turn = 0, 0
+    while data.time < 320:
+        flight.step()
+        s = flight.state()
+        worst_roll = max(worst_roll, abs(s["roll_deg"]))
+        worst_turn = max(worst_turn, abs((s["heading_deg"] + 180) % 360 - 180))
+    assert worst_roll < 10
+    assert worst_turn < 10
+    assert flight.state()["v_east"] == pytest.approx(0.3, abs=0.01)
