@@ -136,7 +136,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"<config key=\"rudder_area\" value=\"0.015\"/>", "",
                   "config key 'rudder_area': missing (required)"},
         BadConfig{"<config key=\"K_r\" value=\"-24.6\"/>",
-                  "<config key=\"K_r\" value=\"-24.6\"/><config key=\"K_x\" value=\"1\"/>", "K_x"}));
+                  "<config key=\"K_r\" value=\"-24.6\"/><config key=\"K_x\" value=\"1\"/>", "K_x"},
+        BadConfig{"key=\"wing_area\" value=\"0.1\"", "key=\"wing_area\" value=\"-0.1\"",
+                  "config key 'wing_area': must be in (0, 10] m^2"},
+        BadConfig{"<config key=\"wing_span\" value=\"0.8367\"/>", "",
+                  "config key 'wing_span': missing (required)"},
+        BadConfig{"key=\"wing_position\" value=\"-0.18 0 0\"",
+                  "key=\"wing_position\" value=\"-0.18 0\"",
+                  "config key 'wing_position': expected 3 number(s)"},
+        BadConfig{"key=\"sideslip_drag\" value=\"1\"", "key=\"sideslip_drag\" value=\"yes\"",
+                  "config key 'sideslip_drag': must be 0 or 1, got 'yes'"},
+        BadConfig{"<config key=\"K_r\" value=\"-24.6\"/>",
+                  "<config key=\"K_r\" value=\"-24.6\"/><config key=\"fit_incidence\" "
+                  "value=\"95\"/>", "config key 'fit_incidence': must be in (0, 90) deg"},
+        BadConfig{"<config key=\"K_r\" value=\"-24.6\"/>",
+                  "<config key=\"K_r\" value=\"-24.6\"/><config key=\"full_incidence\" "
+                  "value=\"10\"/>", "config key 'full_incidence': must be above fit_incidence"},
+        BadConfig{"<config key=\"hull_length\" value=\"1.45\"/>"
+                  "\n        <config key=\"hull_radius\" value=\"0.107\"/>", "",
+                  "config key 'wing_area': the cross-flow law needs the hull"}));
 
 TEST(PluginDocs, ReadmeDocumentsEveryConfigKey) {
   const std::string readme = ReadFile(SourcePath("plugin/README.md"));
