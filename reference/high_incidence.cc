@@ -90,14 +90,21 @@ void flow_wrench(const Params& p, const Vec3& V_r, const Vec3& Omega, double del
     share = 0.5 + 0.5 * std::cos(kPi * (theta - p.shape.fit_deg) /
                                  (p.shape.full_deg - p.shape.fit_deg));
   }
-  const double u = V_r.x(), v = V_r.y(), w = V_r.z();
+  // the potential part in the flow frame: the K-form with sin-cos angles (alpha = atan2(w, u),
+  // beta = asin(v / V), so cos(beta) >= 0), turned into the body frame like eq. 9
+  const FlowAngles fa = flow_angles(V_r);
+  const double sa = std::sin(fa.alpha), ca = std::cos(fa.alpha);
+  const double sb = std::sin(fa.beta), cb = std::cos(fa.beta);
+  const double v2 = V * V;
+  const Mat3 r = R_BC(fa.alpha, fa.beta);
   Vec3 fv, mv;
   viscous(p, V_r, Omega, delta, &fv, &mv);
-  const Vec3 fh = Vec3(-p.K_D0 * u * std::fabs(u), p.K_beta * u * v,
-                       -p.K_L0 * u * std::fabs(u) - p.K_alpha * u * w) + fv;
-  const Vec3 mh = Vec3(p.K_MR * u * v + p.K_p * Omega.x() * V * V,
-                       p.K_M0 * u * std::fabs(u) + p.K_M * u * w + p.K_q * Omega.y() * V * V,
-                       p.K_MY * u * v + p.K_r * Omega.z() * V * V) + mv;
+  const Vec3 fh = r * Vec3(0, p.K_beta * sb * cb * v2,
+                           -(p.K_L0 * ca * std::fabs(ca) + p.K_alpha * sa * ca) * v2) +
+                  Vec3(-p.K_D0 * V_r.x() * std::fabs(V_r.x()), 0, 0) + fv;
+  const Vec3 mh = r * Vec3((p.K_MR * sb * cb + p.K_p * Omega.x()) * v2,
+                           (p.K_M0 * ca * std::fabs(ca) + p.K_M * sa * ca + p.K_q * Omega.y()) * v2,
+                           (p.K_MY * sb * cb + p.K_r * Omega.z()) * v2) + mv;
   *force = share * fz + (1 - share) * fh;
   *moment = share * mz + (1 - share) * mh;
 

@@ -15,6 +15,7 @@ endfunction()
 
 glider_test(physics_frames_test)
 glider_test(physics_forces_test)
+glider_test(physics_high_incidence_test)
 glider_test(plugin_config_test)
 glider_test(slocum_model_test glider_reference)
 glider_test(paper_cycle_test glider_reference)

@@ -1,5 +1,7 @@
 #include "plugin/physics/cross_flow.h"
 
+#include "plugin/physics/flow.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -79,13 +81,21 @@ Wrench ViscousCrossFlowWrench(const CrossFlowBody& b, const Vec3& V_r, const Vec
 Wrench HighIncidenceWrench(const CrossFlowBody& b, const Vec3& V_r, const Vec3& Omega,
                            double rho, double delta) {
   const ZhangCoefficients& k = b.potential;
-  const double u = V_r.x(), v = V_r.y(), w = V_r.z(), V2 = V_r.squaredNorm();
-  Wrench out;
-  out.force = Vec3(-k.K_D0 * u * std::fabs(u), k.K_beta * u * v,
-                   -k.K_L0 * u * std::fabs(u) - k.K_alpha * u * w);
-  out.moment = Vec3(k.K_MR * u * v + k.K_p * Omega.x() * V2,
-                    k.K_M0 * u * std::fabs(u) + k.K_M * u * w + k.K_q * Omega.y() * V2,
-                    k.K_MY * u * v + k.K_r * Omega.z() * V2);
+  const FlowAngles f = FlowAnglesOf(V_r);
+  const double V2 = f.speed * f.speed;
+  // the K-form's angles as sin(a) cos(a) and sin(b) cos(b), its constant terms as cos(a)|cos(a)|
+  // (fading broadside, reversed for a flow from astern); side force and lift stay across the
+  // flow, so they do no work however the hull moves
+  const double a = f.sin_alpha * f.cos_alpha, b_ = f.sin_beta * f.cos_beta;
+  const double a0 = f.cos_alpha * std::fabs(f.cos_alpha);
+  const Vec3 force_flow(0, k.K_beta * b_ * V2, -(k.K_L0 * a0 + k.K_alpha * a) * V2);
+  const Vec3 moment_flow((k.K_MR * b_ + k.K_p * Omega.x()) * V2,
+                         (k.K_M0 * a0 + k.K_M * a + k.K_q * Omega.y()) * V2,
+                         (k.K_MY * b_ + k.K_r * Omega.z()) * V2);
+  const Mat3 R_BC = RotationBC(f);
+  Wrench out{R_BC * force_flow, R_BC * moment_flow};
+  // skin friction along the hull: against the axial flow
+  out.force.x() -= k.K_D0 * V_r.x() * std::fabs(V_r.x());
   out += ViscousCrossFlowWrench(b, V_r, Omega, rho, delta);
   return out;
 }

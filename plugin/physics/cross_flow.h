@@ -1,7 +1,7 @@
 // The water's force beyond the small angles the Zhang K-form was fitted for, in the form of
 // Allen & Perkins (1951) and Jorgensen (1977) for bodies at high incidence: a potential part
-// that grows as sin(a) cos(a) (the K-form's lift, side force and moments with a V^2 written as
-// u w, b V^2 as u v, so it saturates at 45 deg and vanishes broadside), a viscous cross-flow
+// that grows as sin(a) cos(a) (the K-form's lift, side force and moments with a written as
+// sin(a) cos(a), b as sin(b) cos(b), so it saturates at 45 deg and vanishes broadside), a viscous cross-flow
 // part on the hull, wings and fin (drag coefficients from Hoerner 1965) and axial skin
 // friction. It is blended with the K-form by the incidence of the flow (models/README.md,
 // "High incidence").
