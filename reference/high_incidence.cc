@@ -102,9 +102,10 @@ void flow_wrench(const Params& p, const Vec3& V_r, const Vec3& Omega, double del
   const Vec3 fh = r * Vec3(0, p.K_beta * sb * cb * v2,
                            -(p.K_L0 * ca * std::fabs(ca) + p.K_alpha * sa * ca) * v2) +
                   Vec3(-p.K_D0 * V_r.x() * std::fabs(V_r.x()), 0, 0) + fv;
-  const Vec3 mh = r * Vec3((p.K_MR * sb * cb + p.K_p * Omega.x()) * v2,
-                           (p.K_M0 * ca * std::fabs(ca) + p.K_M * sa * ca + p.K_q * Omega.y()) * v2,
-                           (p.K_MY * sb * cb + p.K_r * Omega.z()) * v2) + mv;
+  // the rate damping about the body axes, whatever the flow's direction
+  const Vec3 mh = r * Vec3(p.K_MR * sb * cb * v2, (p.K_M0 * ca * std::fabs(ca) + p.K_M * sa * ca) * v2,
+                           p.K_MY * sb * cb * v2) +
+                  v2 * Vec3(p.K_p * Omega.x(), p.K_q * Omega.y(), p.K_r * Omega.z()) + mv;
   *force = share * fz + (1 - share) * fh;
   *moment = share * mz + (1 - share) * mh;
 

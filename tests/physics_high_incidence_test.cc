@@ -109,6 +109,30 @@ TEST(HighIncidence, TheFlowNeverPushesAHullAlongItsOwnMotion) {
   EXPECT_LE(worst, 1e-12);
 }
 
+TEST(HighIncidence, WithoutItsStaticMomentsTheFlowOnlyTakesEnergy) {
+  // the static moments (per alpha, beta) are springs; everything else the flow does, on a hull
+  // moving and turning any way at all, takes energy out: F . V_r + M . Omega <= 0
+  HullModel m = Slocum();
+  for (HullModel* h : {&m}) {
+    h->zhang.K_MR = h->zhang.K_M0 = h->zhang.K_M = h->zhang.K_MY = 0;
+    h->cross_flow.potential = h->zhang;
+    h->cross_flow.sideslip_drag = true;
+  }
+  std::mt19937 rng(20);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  double worst = -1;
+  for (int i = 0; i < 20000; ++i) {
+    HullMotion motion;
+    motion.V = Vec3(unit(rng), unit(rng), unit(rng)) * 0.5;
+    motion.Omega = Vec3(unit(rng), unit(rng), unit(rng)) * 0.5;
+    motion.density = 1025;
+    const Wrench w = FlowWrench(m, motion).body;
+    const double power = w.force.dot(motion.V) + w.moment.dot(motion.Omega);
+    worst = std::max(worst, power / (1e-12 + motion.V.squaredNorm() + motion.Omega.squaredNorm()));
+  }
+  EXPECT_LE(worst, 1e-12);
+}
+
 TEST(HighIncidence, AHullTurningInStillWaterIsDamped) {
   // pitching at q in still water, hull only: each strip at x_i meets -1/2 rho C d dx |x_i q|
   // (x_i q) across the hull, a moment -1/2 rho C d dx q |q| sum |x_i|^3 about the CB

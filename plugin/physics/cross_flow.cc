@@ -89,11 +89,12 @@ Wrench HighIncidenceWrench(const CrossFlowBody& b, const Vec3& V_r, const Vec3& 
   const double a = f.sin_alpha * f.cos_alpha, b_ = f.sin_beta * f.cos_beta;
   const double a0 = f.cos_alpha * std::fabs(f.cos_alpha);
   const Vec3 force_flow(0, k.K_beta * b_ * V2, -(k.K_L0 * a0 + k.K_alpha * a) * V2);
-  const Vec3 moment_flow((k.K_MR * b_ + k.K_p * Omega.x()) * V2,
-                         (k.K_M0 * a0 + k.K_M * a + k.K_q * Omega.y()) * V2,
-                         (k.K_MY * b_ + k.K_r * Omega.z()) * V2);
+  const Vec3 moment_flow(k.K_MR * b_ * V2, (k.K_M0 * a0 + k.K_M * a) * V2, k.K_MY * b_ * V2);
   const Mat3 R_BC = RotationBC(f);
   Wrench out{R_BC * force_flow, R_BC * moment_flow};
+  // the rate damping about the body's own axes: turned with the flow it would feed a roll or
+  // yaw in a flow from astern (the flow frame's x axis is then the body's -x)
+  out.moment += V2 * Vec3(k.K_p * Omega.x(), k.K_q * Omega.y(), k.K_r * Omega.z());
   // skin friction along the hull: against the axial flow
   out.force.x() -= k.K_D0 * V_r.x() * std::fabs(V_r.x());
   out += ViscousCrossFlowWrench(b, V_r, Omega, rho, delta);
