@@ -1,10 +1,10 @@
 """Random currents through mujoco.rollout (issue 12): 100 open-loop paper cycles, each in its own
 uniform current. Started with the water's velocity (as the README tells rollout users to), each
 flies the still-water cycle exactly. Started at rest over ground they once split into two groups,
-one tumbling and ending 40 m above the surface; now none tumbles. They still differ, and should:
-the water takes minutes to pick up a glider it flows past end-on (only skin friction pulls it
-along), so until then it flies through the water at up to 0.3 m/s more or less than in still
-water, and a current from astern has it flying tail first for a while."""
+one tumbling and ending 40 m above the surface; now none tumbles and all fly the cycle within a
+few metres. They still differ a little, and should: the water takes a while to pick up a glider
+it flows past end-on (only skin friction pulls it along), and a current from astern has it
+flying tail first until it weathervanes round."""
 import mujoco
 import numpy as np
 from mujoco import rollout
@@ -68,6 +68,6 @@ def test_random_currents_from_rest_and_with_the_water():
     tilt = np.degrees(np.arcsin(np.clip(np.abs(2 * (y * z + w * x)), 0, 1)))
     assert tilt.max() < 10, tilt.max()
     deepest, end = depth(from_rest).max(axis=1), depth(from_rest)[:, -1]
-    assert deepest.min() > 0.6 * still_depth.max(), deepest.min()
-    assert deepest.max() < 1.2 * still_depth.max(), deepest.max()
-    assert np.abs(end - still_depth[-1]).max() < 30, (end.min(), end.max())
+    assert np.abs(deepest - still_depth.max()).max() < 0.1 * still_depth.max(), (deepest.min(),
+                                                                                  deepest.max())
+    assert np.abs(end - still_depth[-1]).max() < 10, (end.min(), end.max())
