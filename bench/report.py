@@ -101,14 +101,14 @@ def soak_section(soak_json):
               f"{max(r['peak_rss_mb'] for r in runs):.1f} MB; resident memory grows by at most "
               f"{growth} kB from the end of the first simulated day to the end of a full run.",
               "",
-              "Why runs end early (as last measured): on the seabeds the calibrated Slocum and the "
-              "Seaglider lie on the bed and lift off at a few cm/s while the pitch autopilot holds "
-              "the dive pitch, and the autopilot drives a growing pitch oscillation into a tumble "
-              "(with the battery moved open loop the calibrated Slocum's seabed yos held 11 hours at "
-              "0.1 s: `models/scenes/README.md`); on the slope the mission has no heading control, "
-              "so the paper's Slocum follows the slope down to its crush depth. The calibrated "
-              "Slocum's surface run is not explained yet: a surface yo of the same set points flown "
-              "by glider-run at 0.05 s, with and without the autopilot, held 7 hours."]
+              "Why runs end early (as last measured): on the sloped seabed the yo timetable has no "
+              "heading or altitude control, so every glider follows the slope down into deep water "
+              "and past its crush depth within hours. Before the high-incidence law (issue 12) the "
+              "calibrated Slocum and the Seaglider also diverged within minutes on the flat seabed "
+              "(the pitch autopilot drove a growing pitch oscillation while they lay on the bed and "
+              "lifted off) and the calibrated Slocum's surface run ended at 5.7 hours: the damping "
+              "floor at low speed and the law's handling of a hull at 90 deg of incidence ended "
+              "both (`models/scenes/README.md`)."]
     lines.append("")
     return lines
 
