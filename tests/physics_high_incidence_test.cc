@@ -8,6 +8,7 @@
 
 #include "plugin/physics/cross_flow.h"
 #include "plugin/physics/hull_wrench.h"
+#include "plugin/physics/seaglider_forces.h"
 
 namespace glider::physics {
 namespace {
@@ -172,6 +173,22 @@ TEST(HighIncidence, SideslipDragOnlyWhereAsked) {
   const Vec3 a = FlowWrench(m, level).body.force;
   m.cross_flow.sideslip_drag = true;
   EXPECT_LT((FlowWrench(m, level).body.force - a).norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace glider::physics
+
+namespace glider::physics {
+namespace {
+
+TEST(HighIncidence, TheSeagliderLawInKForm) {
+  // hd_a q alpha_deg l^2 = K_alpha alpha V^2 with K_alpha = hd_a rho l^2 / 2 * 180 / pi; the
+  // drag at zero incidence hd_b q^(3/4) l^2 divided by V^2 at the matching speed
+  const SeagliderCoefficients c{3.836e-3, 1.0078e-2, 9.85e-6, 1.8};
+  double K_D0 = 0, K_alpha = 0;
+  SeagliderKForm(c, 1027.5, 0.3, &K_D0, &K_alpha);
+  EXPECT_NEAR(K_alpha, 3.836e-3 * 513.75 * 3.24 * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(K_D0, 1.0078e-2 * std::pow(513.75 * 0.09, 0.75) * 3.24 / 0.09, 1e-9);
 }
 
 }  // namespace

@@ -55,19 +55,13 @@ std::unique_ptr<HydroPlugin> HydroPlugin::Create(const mjModel* m, int instance,
   p->model_.lift_drag = config->lift_drag;
   p->model_.seaglider = config->seaglider;
   if (config->cross_flow.hull_length > 0) {
-    // the K-form's slopes; the Seaglider law's drag at zero incidence (not quadratic in speed:
-    // matched at a typical 0.3 m/s) and its lift slope in K-form
+    // the K-form's slopes, or the Seaglider law's in K-form (its drag matched at a typical
+    // 0.3 m/s)
     ::glider::physics::ZhangCoefficients k = config->zhang;
     if (config->lift_drag == ::glider::physics::LiftDragLaw::kSeaglider) {
-      constexpr double kSpeed = 0.3, kDeg = 180 / M_PI;
-      double lift, drag;
-      ::glider::physics::SeagliderLiftDrag(config->seaglider, config->density,
-                                           ::glider::physics::MakeFlowAngles(kSpeed, 0, 0),
-                                           &lift, &drag);
-      const double l2 = config->seaglider.length * config->seaglider.length;
-      k.K_D0 = drag / (kSpeed * kSpeed);
+      ::glider::physics::SeagliderKForm(config->seaglider, config->density, 0.3, &k.K_D0,
+                                        &k.K_alpha);
       k.K_L0 = 0;
-      k.K_alpha = config->seaglider.hd_a * 0.5 * config->density * l2 * kDeg;
     }
     constexpr double kRad = M_PI / 180;
     p->model_.cross_flow = ::glider::physics::MakeCrossFlowBody(

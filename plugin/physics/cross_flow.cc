@@ -1,9 +1,8 @@
 #include "plugin/physics/cross_flow.h"
 
-#include "plugin/physics/flow.h"
-
-#include <algorithm>
 #include <cmath>
+
+#include "plugin/physics/flow.h"
 
 namespace glider::physics {
 
@@ -11,14 +10,14 @@ CrossFlowBody MakeCrossFlowBody(const CrossFlowGeometry& g, const ZhangCoefficie
                                 double fit_incidence_rad, double full_incidence_rad) {
   CrossFlowBody b;
   b.potential = k;
-  b.half_length = 0.5 * g.hull_length;
+  const double half_length = 0.5 * g.hull_length;
   b.fit_incidence = fit_incidence_rad;
   b.full_incidence = full_incidence_rad;
   constexpr int kHullStrips = 8, kWingStrips = 4;
   const double dx = g.hull_length / kHullStrips;
   for (int i = 0; i < kHullStrips; ++i) {
     CrossFlowPanel p;
-    p.position = Vec3(-b.half_length + (i + 0.5) * dx, 0, 0);
+    p.position = Vec3(-half_length + (i + 0.5) * dx, 0, 0);
     p.normal = Vec3::UnitX();
     p.drag_area = kHullCrossFlowCd * 2 * g.hull_radius * dx;
     p.strip = true;
@@ -100,10 +99,6 @@ Wrench HighIncidenceWrench(const CrossFlowBody& b, const Vec3& V_r, const Vec3& 
   out += ViscousCrossFlowWrench(b, V_r, Omega, rho, delta);
   return out;
 }
-
-}  // namespace glider::physics
-
-namespace glider::physics {
 
 Vec3 RotationDampingFloor(const CrossFlowBody& b, const Vec3& Omega, double rho,
                           const Vec3& k_damping) {

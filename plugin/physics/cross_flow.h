@@ -36,7 +36,6 @@ struct CrossFlowGeometry {
 struct CrossFlowBody {
   ZhangCoefficients potential;  // the K-form whose slopes the potential part carries
   std::vector<CrossFlowPanel> panels;
-  double half_length = 0;      // m, for the incidence a rotation makes at the hull's ends
   bool sideslip_drag = false;  // the K-form's own sideslip has the cross-flow drag too
   double fit_incidence = 0;    // rad: up to here the K-form alone
   double full_incidence = 0;   // rad: from here the cross-flow law alone

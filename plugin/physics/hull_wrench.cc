@@ -29,7 +29,7 @@ FlowResult FlowWrench(const HullModel& model, const HullMotion& m) {
     out.body = FittedWrench(model, out.flow, m);
     // a K-form without drag in sideslip (a linear lateral build-up): a sideslip's own
     // cross-flow drag, second order in beta, so nothing changes at beta = 0
-    if (model.cross_flow.sideslip_drag) {
+    if (model.cross_flow.sideslip_drag && V_r.y() != 0) {
       out.body += ViscousCrossFlowWrench(model.cross_flow, Vec3(0, V_r.y(), 0), Vec3::Zero(),
                                          m.density, 0);
     }
@@ -41,6 +41,7 @@ FlowResult FlowWrench(const HullModel& model, const HullMotion& m) {
     out.body.force += (1 - out.zhang_share) * c.force;
     out.body.moment += (1 - out.zhang_share) * c.moment;
   }
+  if (model.cross_flow.empty() || m.Omega.isZero(0)) return out;  // nothing turns: no floor
   // the K-form's rate damping in body axes, as blended (its sideslip and alpha terms are not
   // damping, so they are left out)
   ZhangCoefficients rates;

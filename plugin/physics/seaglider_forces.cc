@@ -13,4 +13,13 @@ void SeagliderLiftDrag(const SeagliderCoefficients& c, double rho, const FlowAng
   *drag = (c.hd_b * std::pow(q, 0.75) + c.hd_c * alpha_deg * alpha_deg * q) * l2;
 }
 
+void SeagliderKForm(const SeagliderCoefficients& c, double rho, double speed, double* K_D0,
+                    double* K_alpha) {
+  double lift, drag;
+  SeagliderLiftDrag(c, rho, MakeFlowAngles(speed, 0, 0), &lift, &drag);
+  *K_D0 = drag / (speed * speed);
+  // L = hd_a q alpha_deg l^2 = (hd_a rho l^2 / 2) (180 / pi) alpha V^2
+  *K_alpha = c.hd_a * 0.5 * rho * c.length * c.length * 180 / M_PI;
+}
+
 }  // namespace glider::physics

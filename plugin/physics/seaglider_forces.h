@@ -20,6 +20,11 @@ struct SeagliderCoefficients {
 void SeagliderLiftDrag(const SeagliderCoefficients& c, double rho, const FlowAngles& flow,
                        double* lift, double* drag);
 
+// the law in K-form, for what takes its slopes (the high-incidence law): K_alpha from hd_a, and
+// K_D0 the drag at zero incidence, which is not quadratic in speed, matched at `speed` (m/s)
+void SeagliderKForm(const SeagliderCoefficients& c, double rho, double speed, double* K_D0,
+                    double* K_alpha);
+
 }  // namespace glider::physics
 
 #endif  // GLIDER_PHYSICS_SEAGLIDER_FORCES_H_

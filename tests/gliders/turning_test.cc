@@ -134,7 +134,9 @@ TEST_P(TurningTest, SteadyTurnsGrowingWithTheCommandOverTheWholeRange) {
           << command;
       // to one side, and faster with a larger command
       EXPECT_GT(std::fabs(turn.rate_deg_s), std::fabs(last_rate)) << command;
-      if (last_rate != 0) EXPECT_GT(turn.rate_deg_s * last_rate, 0) << command;
+      if (last_rate != 0) {
+        EXPECT_GT(turn.rate_deg_s * last_rate, 0) << command;
+      }
       last_rate = turn.rate_deg_s;
     }
   }
