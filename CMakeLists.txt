@@ -10,7 +10,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # the one MuJoCo version every component builds against and runs with (see scripts/setup.sh)
-set(GLIDER_MUJOCO_VERSION "3.12.0")
+set(GLIDER_MUJOCO_VERSION "4.1.0" CACHE STRING "the MuJoCo version to build against (its wheel must be in GLIDER_PYTHON)")
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 include(FindMuJoCoWheel)
 include(Sanitizers)  # GLIDER_SANITIZE (off by default)

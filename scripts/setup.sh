@@ -5,7 +5,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
-MUJOCO_VERSION=3.12.0   # keep equal to GLIDER_MUJOCO_VERSION in CMakeLists.txt
+MUJOCO_VERSION="${GLIDER_MUJOCO_VERSION:-4.1.0}"   # default: GLIDER_MUJOCO_VERSION in CMakeLists.txt
+VENV="${GLIDER_VENV:-.venv}"
+BUILD="${GLIDER_BUILD_DIR:-build}"
 APT_PACKAGES=(build-essential cmake pkg-config libeigen3-dev libglfw3-dev libusb-1.0-0-dev
   libgtest-dev libbenchmark-dev libspnav-dev xvfb xauth python3-venv clang libclang-rt-14-dev)
 PY_PACKAGES=("mujoco==${MUJOCO_VERSION}" "numpy<3" "matplotlib>=3.7,<4" "pytest>=7,<9")
@@ -22,18 +24,26 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-if [ ! -x .venv/bin/python ]; then
-  echo "setup: creating .venv"
-  python3 -m venv .venv
+# a venv with another MuJoCo is made again: upgrading in place across the 3.x -> 4.x split of
+# the distribution (mujoco -> mujoco-core) would delete files the new one just wrote
+have=$("$VENV/bin/python" -c 'import mujoco; print(mujoco.__version__)' 2>/dev/null || true)
+if [ -n "$have" ] && [ "$have" != "$MUJOCO_VERSION" ]; then
+  echo "setup: $VENV has mujoco $have, making it again with $MUJOCO_VERSION"
+  rm -rf "$VENV"
 fi
-if ! .venv/bin/python - "$MUJOCO_VERSION" <<'PY' 2>/dev/null
+if [ ! -x "$VENV/bin/python" ]; then
+  echo "setup: creating $VENV"
+  python3 -m venv "$VENV"
+fi
+if ! "$VENV/bin/python" - "$MUJOCO_VERSION" <<'PY' 2>/dev/null
 import sys, mujoco, numpy, matplotlib, pytest
 sys.exit(0 if mujoco.__version__ == sys.argv[1] else 1)
 PY
 then
-  echo "setup: installing Python packages into .venv"
-  .venv/bin/pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
+  echo "setup: installing Python packages into $VENV"
+  "$VENV/bin/pip" install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGLIDER_PYTHON="$root/.venv/bin/python" >/dev/null
-cmake --build build -j"$(nproc)"
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DGLIDER_PYTHON="$root/$VENV/bin/python" \
+  -DGLIDER_MUJOCO_VERSION="$MUJOCO_VERSION" >/dev/null
+cmake --build "$BUILD" -j"$(nproc)"

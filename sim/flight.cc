@@ -349,6 +349,21 @@ void Flight::ApplySchedule() {
   if (s.Has(Column::kRudderDeg)) d_->ctrl[glider_.rudder] = s.At(Column::kRudderDeg, t) * kRad;
 }
 
+namespace {
+
+constexpr int kBadNumberWarnings[] = {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS};
+constexpr int kArenaFullWarnings[] = {mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
+constexpr char kMemoryHint[] = " (the model's <size memory> is too small for this flight)";
+
+template <size_t N>
+int Warnings(const mjData* d, const int (&kinds)[N]) {
+  int n = 0;
+  for (int k : kinds) n += d->warning[k].number;
+  return n;
+}
+
+}  // namespace
+
 bool Flight::Step(std::string* error) {
   if (!failed_.empty()) {
     *error = failed_ + " (reset the flight to go on)";
@@ -358,8 +373,8 @@ bool Flight::Step(std::string* error) {
   ApplySchedule();
   WriteCurrentAt(d_->time);
   const double act_before = BladderActivation();
-  const int bad_before = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
-                         d_->warning[mjWARN_BADQPOS].number;
+  const int bad_before = Warnings(d_, kBadNumberWarnings);
+  const int full_before = Warnings(d_, kArenaFullWarnings);
   const double t = d_->time;
   char where[96];
   std::snprintf(where, sizeof(where), "at t = %.3f s (timestep %g s)", t, m_->opt.timestep);
@@ -367,15 +382,21 @@ bool Flight::Step(std::string* error) {
   if (!GuardedStep(m_, d_, &mujoco_error)) {
     failed_ = std::string(kSimulationFailed) + " " + where + ": " + mujoco_error;
     if (mujoco_error.find("out of memory") != std::string::npos) {
-      failed_ += " (the model's <size memory> is too small for this flight)";
+      failed_ += kMemoryHint;
     }
     *error = failed_;
     return false;
   }
   WriteCurrentAt(d_->time);  // the current now, for whoever reads opt.wind between steps
-  const int bad_after = d_->warning[mjWARN_BADQACC].number + d_->warning[mjWARN_BADQVEL].number +
-                        d_->warning[mjWARN_BADQPOS].number;
-  bool ok = bad_after == bad_before;
+  if (Warnings(d_, kArenaFullWarnings) != full_before) {
+    // MuJoCo 4 drops what does not fit (3.x raised an error): a dropped contact lets the hull
+    // sink through the seabed, so the flight stops here as it did before
+    failed_ = std::string(kSimulationFailed) + " " + where + ": the arena memory is full, MuJoCo "
+              "dropped contacts or constraints" + kMemoryHint;
+    *error = failed_;
+    return false;
+  }
+  bool ok = Warnings(d_, kBadNumberWarnings) == bad_before;
   for (int i = 0; ok && i < m_->nq; ++i) ok = std::isfinite(d_->qpos[i]);
   for (int i = 0; ok && i < m_->nv; ++i) ok = std::isfinite(d_->qvel[i]);
   if (ok) {

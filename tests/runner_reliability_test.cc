@@ -77,6 +77,31 @@ TEST(RunnerReliability, HeavyLandingsFlyOnAtEveryTimestep) {
   EXPECT_NE(r.err.find("larger than this scene's limit, 0.1 s"), std::string::npos) << r.err;
 }
 
+TEST(RunnerReliability, DroppedContactsStopTheFlight) {
+  // twelve coincident seabed planes in a 16 KB arena: the landing's 36 contacts do not fit.
+  // MuJoCo 4 drops them with a warning (3.x raised an error) and the hull would sink through the
+  // seabed; the flight must stop there instead, as for an error
+  std::string planes;
+  for (int i = 0; i < 12; ++i) {
+    planes += "<geom name='bed" + std::to_string(i) + "' type='plane' size='200 200 0.1' "
+              "pos='0 0 -3' condim='3'/>";
+  }
+  const std::string scene = Write(
+      "slocum_twelve_beds.xml", "<mujoco><include file='" +
+                                    SourcePath("models/slocum_paper/slocum_paper.xml") +
+                                    "'/><worldbody>" + planes +
+                                    "</worldbody><size memory='16K'/></mujoco>");
+  const std::string sched = Write("dive.csv", "t,pitch_deg,bladder_cc\n0,-35,-270\n");
+  const std::string out = TempDir() + "/dropped.csv";
+  const CliResult r = RunCli(scene + " --schedule " + sched + " --duration 60 --out " + out +
+                             " --quiet");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("dropped contacts or constraints"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("<size memory> is too small"), std::string::npos) << r.err;
+  EXPECT_FALSE(Exists(out));
+  EXPECT_TRUE(Exists(out + ".partial"));
+}
+
 TEST(RunnerReliability, MujocoErrorIsExitOneNamingTheTime) {
   // an arena far too small for a landing: MuJoCo's error must come back, not end the process
   // with its own message; the rows flown are kept

@@ -253,6 +253,13 @@ bool AddMapToSpec(mjSpec* spec, const MapInfo& map, const GeoOrigin& origin, dou
     *error = "map image " + map.image_path + " not found";
     return false;
   }
+  // MuJoCo 4 compiles duplicate names, so a clash is refused here rather than left to it
+  for (mjtObj type : {mjOBJ_TEXTURE, mjOBJ_MATERIAL, mjOBJ_GEOM}) {
+    if (mjs_findElement(spec, type, kMapElementName)) {
+      *error = std::string("the model already has an element named ") + kMapElementName;
+      return false;
+    }
+  }
   mjsBody* world = mjs_findBody(spec, "world");
   if (!world) {
     *error = "the model has no world body";
@@ -266,7 +273,11 @@ bool AddMapToSpec(mjSpec* spec, const MapInfo& map, const GeoOrigin& origin, dou
     return false;
   }
 
+#if mjVERSION_HEADER >= 4000000  // MuJoCo 4 gave textures a default class
+  mjsTexture* tex = mjs_addTexture(spec, nullptr);
+#else
   mjsTexture* tex = mjs_addTexture(spec);
+#endif
   mjs_setName(tex->element, kMapElementName);
   tex->type = mjTEXTURE_2D;
   mjs_setString(tex->file, map.image_path.c_str());

@@ -112,9 +112,10 @@ def small_arena_scene(tmp_path):
     """the paper's Slocum over a seabed 3 m down, in an arena too small for its landing.
 
     The seabed is twelve coincident planes (each touches the hull: a dozen contacts where one
-    would be) and the arena 24 kB: the free glide needs about 17 kB, the landing about 31 kB, so
-    mj_step fails with "mj_stackAlloc: out of memory" when it lands, 20-30 s into the flight and
-    always at the same step (the viewer has no --depth0: the seabed comes up to the glider)."""
+    would be) and the arena 16 kB, too small for the landing's contacts: MuJoCo 4.1 then drops
+    contacts (3.x raised "mj_stackAlloc: out of memory"), which the flight takes as its failure
+    ("<size memory> is too small"), 20-30 s into the flight and always at the same step (the
+    viewer has no --depth0: the seabed comes up to the glider)."""
     planes = "\n".join(
         f'    <geom name="seabed{i}" type="plane" size="200 200 0.1" pos="0 0 -3" '
         'rgba="0.45 0.38 0.26 1" friction="0.8 0.02 0.002" solref="0.05 1" '
@@ -125,7 +126,7 @@ def small_arena_scene(tmp_path):
   <worldbody>
 {planes}
   </worldbody>
-  <size memory="24K"/>
+  <size memory="16K"/>
 </mujoco>
 """)
     dive = tmp_path / "dive.csv"
@@ -153,7 +154,7 @@ def test_mujoco_error_mid_flight_shows_the_error_box_and_keeps_the_flight(tmp_pa
                    script=layouts(tmp_path, (3, 26, 29)), model=scene)
     # the viewer lives on to its last frame
     assert r.returncode == 0, r.stderr
-    assert "out of memory" in r.stderr and "t = " in r.stderr, r.stderr
+    assert "too small for this flight" in r.stderr and "t = " in r.stderr, r.stderr
     early, failed, last = (read_layout(tmp_path, k) for k in (3, 26, 29))
     assert early["error"] == "" and early["time"] == pytest.approx(400 * DT)  # after frame 3
     assert failed["error"] == "shown"
