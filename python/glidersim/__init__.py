@@ -45,6 +45,11 @@ def repo_path(*parts):
     return os.path.join(_REPO, *parts)
 
 
+def data_path(*parts):
+    """Absolute path of shipped data (models/, maps/, missions/), in a checkout or installed."""
+    return os.path.join(_REPO, *parts)
+
+
 load_plugin()
 
 from glidersim.flight import Flight, FlightError, run_columns  # noqa: E402,F401
