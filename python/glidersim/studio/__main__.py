@@ -1,0 +1,5 @@
+import sys
+
+from glidersim.studio.launch import main
+
+sys.exit(main())
