@@ -18,6 +18,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+# the build tree has the installed shape (sim/install_layout.h): share/glidersim links to this
+# checkout's data, so binaries built here find this checkout's models and maps
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/share/glidersim")
+foreach(_data models maps missions)
+  file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${_data}" "${CMAKE_BINARY_DIR}/share/glidersim/${_data}"
+       SYMBOLIC)
+endforeach()
 # the plugin and apps find libmujoco in the venv by rpath
 set(CMAKE_BUILD_RPATH "${MUJOCO_PACKAGE_DIR}")
 

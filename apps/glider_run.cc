@@ -7,6 +7,7 @@
 #include "sim/flight.h"
 #include "sim/flight_flags.h"
 #include "sim/glider_model.h"
+#include "sim/install_layout.h"
 #include "sim/mujoco_guard.h"
 #include "sim/run.h"
 #include "sim/schedule.h"
@@ -16,6 +17,8 @@ namespace {
 constexpr const char* kUsageHead = R"(usage: glider-run MODEL.xml [options]
 
 Flies a glider model (MJCF with the glider.hydro plugin) headless and writes the run CSV.
+MODEL is a file, or the name of a shipped glider or scene (slocum_paper, seaglider,
+slocum_paper_seafloor_flat, ...), found in the models/ installed with this program.
 
 options:
   --schedule FILE.csv   set points over time: column t plus any of pitch_deg (closed-loop
@@ -107,6 +110,7 @@ int ParseArgs(int argc, char** argv, Args* a) {
     }
   }
   if (a->model.empty()) return UsageError("no model given");
+  a->model = glider::sim::ResolveModel(a->model);
   return -1;
 }
 

@@ -72,9 +72,8 @@ set_target_properties(replay_fuzzer PROPERTIES BUILD_RPATH "${MUJOCO_PACKAGE_DIR
 
 # 6. the map sidecar (geo_map.cc also holds the MuJoCo map code, hence plugin_library.cc)
 glider_fuzz_library(glider_fuzz_geo_map "${CMAKE_SOURCE_DIR}/viewer/geo_map.cc"
-                    "${CMAKE_SOURCE_DIR}/sim/plugin_library.cc")
-target_compile_definitions(glider_fuzz_geo_map PRIVATE GLIDER_MAPS_DIR="${CMAKE_SOURCE_DIR}/maps"
-                           GLIDER_PLUGIN_LIBRARY="")
+                    "${CMAKE_SOURCE_DIR}/sim/plugin_library.cc"
+                    "${CMAKE_SOURCE_DIR}/sim/install_layout.cc")
 target_link_libraries(glider_fuzz_geo_map PUBLIC mujoco::mujoco)
 glider_fuzzer(geo_map glider_fuzz_geo_map)
 set_target_properties(geo_map_fuzzer PROPERTIES BUILD_RPATH "${MUJOCO_PACKAGE_DIR}")

@@ -6,11 +6,13 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/install_layout.h"
+
 namespace glider::sim {
 
 std::string PluginLibraryPath() {
   if (const char* env = std::getenv("GLIDER_PLUGIN"); env && *env) return env;
-  return GLIDER_PLUGIN_LIBRARY;  // absolute path set by CMake
+  return InstallPrefix() + "/lib/libglider_plugin.so";
 }
 
 bool LoadGliderPlugin(std::string* error) {

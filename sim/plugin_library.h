@@ -6,7 +6,8 @@
 
 namespace glider::sim {
 
-// path of the plugin library: $GLIDER_PLUGIN if set, else the one built with this binary
+// path of the plugin library: $GLIDER_PLUGIN if set, else the one next to this binary
+// (<prefix>/lib, sim/install_layout.h)
 std::string PluginLibraryPath();
 
 // loads it once (later calls are no-ops); false with a message when the file is missing

@@ -3,7 +3,6 @@ find_package(glfw3 3.3 REQUIRED)
 # maps: geo maths, the map sidecar, the map in a model (no GL; the tests link it too)
 add_library(glider_viewer_geo STATIC geo_map.cc)
 target_link_libraries(glider_viewer_geo PUBLIC glider_sim mujoco::mujoco)
-target_compile_definitions(glider_viewer_geo PRIVATE GLIDER_MAPS_DIR="${CMAKE_SOURCE_DIR}/maps")
 # everything but main, so the tests can link it
 add_library(glider_viewer_lib STATIC views.cc png_writer.cc replay.cc marks.cc model_catalog.cc
             plot_vars.cc input_script.cc options.cc session.cc keyboard_device.cc pilot_input.cc
@@ -21,4 +20,3 @@ if(TARGET haptics_falcon)
 endif()
 add_executable(glider-viewer main.cc app_setup.cc app_events.cc app_draw.cc)
 target_link_libraries(glider-viewer PRIVATE glider_viewer_lib)
-target_compile_definitions(glider-viewer PRIVATE GLIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -102,10 +102,18 @@ std::string LayoutJson(int w, int h) {
     for (size_t i = 0; i < items.size(); ++i) s += (i ? ", \"" : "\"") + items[i] + "\"";
     return s + "]";
   };
+  // the chooser's glider and scene, by name ("" if out of range)
+  const int g = app->ui.values().glider, sc = app->ui.values().scene;
+  const auto name_at = [](const std::vector<std::string>& v, int i) {
+    return i >= 0 && i < static_cast<int>(v.size()) ? v[i] : std::string();
+  };
+  const std::vector<std::string> chosen = {name_at(app->catalog.gliders, g),
+                                           name_at(app->catalog.scenes, sc)};
   out << "{\n  \"model\": \"" << app->session->model_path() << "\",\n  \"time\": "
       << app->session->data()->time << ",\n  \"gliders\": "
       << quoted_list(app->catalog.gliders) << ",\n  \"scenes\": "
-      << quoted_list(app->catalog.scenes) << ",\n  \"error\": \""
+      << quoted_list(app->catalog.scenes) << ",\n  \"chosen\": " << quoted_list(chosen)
+      << ",\n  \"error\": \""
       << (app->error_box.empty() ? "" : "shown") << "\",\n  \"device\": \"" << DeviceStatus()
       << "\",\n  \"force_n\": [" << app->input->last_force()[0] << ", "
       << app->input->last_force()[1] << ", " << app->input->last_force()[2]

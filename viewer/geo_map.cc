@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sim/install_layout.h"
 #include "sim/plugin_library.h"
 
 namespace glider::viewer {
@@ -191,7 +192,7 @@ std::optional<MapInfo> LoadMapInfo(const std::string& sidecar_path, std::string*
   return info;
 }
 
-std::string DefaultMapPath() { return std::string(GLIDER_MAPS_DIR) + "/gulf_of_mexico.map"; }
+std::string DefaultMapPath() { return sim::DataPath("maps/gulf_of_mexico.map"); }
 
 bool LatLonToMapUV(const MapInfo& map, LatLon p, double* u, double* v) {
   *u = (p.lon_deg - map.lon_west) / (map.lon_east - map.lon_west);

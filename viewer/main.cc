@@ -14,6 +14,7 @@
 #include "viewer/app.h"
 #include "viewer/app_devices.h"
 #include "viewer/overlays.h"
+#include "sim/install_layout.h"
 
 namespace glider::viewer {
 namespace {
@@ -41,7 +42,6 @@ int Run(int argc, char** argv) {
   ViewerOptions& o = app->options;
 
   // the map, its origin, and the models the chooser lists
-  const std::string source_dir = GLIDER_SOURCE_DIR;
   if (o.map_path.empty()) o.map_path = DefaultMapPath();
   if (o.map_path != "none") {
     app->map = LoadMapInfo(o.map_path, &error);
@@ -63,7 +63,10 @@ int Run(int argc, char** argv) {
   app->placement.map = app->map ? &*app->map : nullptr;
   app->placement.origin = app->origin;
   app->placement.group = kMapGroup;
-  app->catalog = ListModels(o.models_dir.empty() ? source_dir + "/models" : o.models_dir);
+  std::vector<std::string> roots = {sim::DataPath("models")};
+  roots.insert(roots.end(), o.models_dirs.begin(), o.models_dirs.end());
+  app->catalog = ListModels(roots);
+  app->catalog.AddFile(o.model_path);
 
   std::vector<ScriptEvent> script;
   if (!o.script_path.empty()) {

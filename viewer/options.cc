@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "sim/flight_flags.h"
+#include "sim/install_layout.h"
 
 namespace glider::viewer {
 
@@ -15,7 +16,8 @@ const char* UsageHead() {
   return R"(usage: glider-viewer MODEL.xml [options]
 
 Flies a glider model (MJCF with the glider.hydro plugin) in a window: four views, live plots,
-the numeric state, control and current panels, a model chooser with Restart.
+the numeric state, control and current panels, a model chooser with Restart. MODEL is a file,
+or the name of a shipped glider or scene (slocum_paper, slocum_paper_surface, ...).
 
 flying:
   --schedule FILE.csv       fly a glider-run schedule (pitch autopilot and all)
@@ -40,7 +42,8 @@ views:
   --map FILE.map|none       map under the top view (default maps/gulf_of_mexico.map)
   --origin LAT,LON          latitude and longitude of the local origin (default: the map's)
   --marks M                 a navigation mark every M metres of track (default 25)
-  --models DIR              where the model chooser looks (default the repository's models/)
+  --models DIR              a models folder the chooser lists too, beside the shipped models/
+                            (repeatable; see models/README.md for its layout)
   --width W --height H      window size (default 1280 x 800)
 scripted runs (tests, demos):
   --frames N                render N frames, then save --screenshot and exit
@@ -149,7 +152,7 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
         return fail("--marks must be a positive distance in metres");
       }
     } else if (a == "--models") {
-      o.models_dir = next();
+      o.models_dirs.push_back(next());
     } else if (a == "--click") {
       char tail;
       if (std::sscanf(next().c_str(), "%lf,%lf%c", &o.click_x, &o.click_y, &tail) != 2) {
@@ -181,6 +184,7 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
     if (!missing.empty()) return fail("");
   }
   if (o.model_path.empty()) return fail("no model given (try --help)");
+  o.model_path = sim::ResolveModel(o.model_path);
   if (o.width < 640 || o.height < 480) return fail("--width and --height must be at least 640 x 480");
   if (!o.replay_path.empty() && !o.schedule_path.empty()) {
     return fail("--replay and --schedule exclude each other");

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/flight.h"
 
@@ -23,7 +24,7 @@ struct ViewerOptions {
   int width = 1280, height = 800;
   std::string map_path;                   // georeference sidecar (.map); "none" for no map
   std::optional<double> origin_lat, origin_lon;  // where local (0, 0) lies on Earth
-  std::string models_dir;                 // where the model chooser looks
+  std::vector<std::string> models_dirs;   // folders the chooser lists beside the shipped one
   sim::FlightOptions flight;              // --dt, --current, --depth0, --heading,
                                           // --start-at-rest, --current-ramp (as glider-run's)
   std::string device = "keyboard";        // keyboard, gamepad, spacemouse, falcon, falcon-emulator

@@ -443,6 +443,7 @@ def test_model_chooser_lists_every_glider_and_restart_switches(tmp_path):
                      if os.path.isfile(glidersim.repo_path("models", d, d + ".xml"))
                      and d != "template")
     assert lay["gliders"] == on_disk and "seawing" in on_disk
+    assert lay["chosen"] == ["slocum_paper", "open water"]
     assert lay["scenes"][0] == "open water" and "seafloor_flat" in lay["scenes"]
     k = lay["gliders"].index("seawing")
     drag = "1 drag {} {} {} {}".format(*select_option(lay["ui"]["Model:Glider"], k))
@@ -490,8 +491,11 @@ def test_restart_with_a_broken_model_names_its_error(tmp_path):
     (models / "broken" / "broken.xml").write_text("<mujoco><worldbody><body>")
     _, lay, _ = viewer(tmp_path, "--frames", "2", "--models", str(models), name="layout",
                        model=str(models / "good" / "good.xml"))
-    assert lay["gliders"] == ["broken", "good"]
-    script = ["1 drag {} {} {} {}".format(*select_option(lay["ui"]["Model:Glider"], 0)),
+    # the added folder's gliders come after the shipped ones; the one flying is chosen
+    assert lay["gliders"][-2:] == ["broken", "good"] and "slocum_paper" in lay["gliders"]
+    assert lay["chosen"] == ["good", "open water"]
+    broken = lay["gliders"].index("broken")
+    script = ["1 drag {} {} {} {}".format(*select_option(lay["ui"]["Model:Glider"], broken)),
               "2 click {} {}".format(*centre(lay["ui"]["Model:Restart"]))]
     _, after, r = viewer(tmp_path, "--frames", "5", "--models", str(models), script=script,
                          name="broken", model=str(models / "good" / "good.xml"))

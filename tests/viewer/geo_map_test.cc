@@ -323,8 +323,9 @@ TEST(ShippedMapTest, SidecarIsTheDefault) {
   std::string error;
   const auto m = LoadMapInfo(DefaultMapPath(), &error);
   ASSERT_TRUE(m) << error;
-  EXPECT_EQ(DefaultMapPath(), SourcePath("maps/gulf_of_mexico.map"));
-  EXPECT_EQ(m->image_path, SourcePath("maps/gulf_of_mexico.png"));
+  // found through the build tree's share/glidersim, which links to this checkout's maps/
+  EXPECT_TRUE(std::filesystem::equivalent(DefaultMapPath(), SourcePath("maps/gulf_of_mexico.map")));
+  EXPECT_TRUE(std::filesystem::equivalent(m->image_path, SourcePath("maps/gulf_of_mexico.png")));
   EXPECT_EQ(m->lon_west, -98);
   EXPECT_EQ(m->lon_east, -80);
   EXPECT_EQ(m->lat_south, 18);

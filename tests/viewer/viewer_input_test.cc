@@ -184,7 +184,7 @@ TEST(Replay, ValuesNoGliderStateReachesAreRefused) {
 }
 
 TEST(ModelCatalog, ListsGlidersAndScenesOnDisk) {
-  const ModelCatalog c = ListModels(SourcePath("models"));
+  const ModelCatalog c = ListModels({SourcePath("models")});
   const std::vector<std::string> gliders = {"seaglider", "seawing", "slocum_calibrated",
                                             "slocum_paper"};
   EXPECT_EQ(c.gliders, gliders);  // the template is no glider
@@ -203,7 +203,43 @@ TEST(ModelCatalog, ListsGlidersAndScenesOnDisk) {
   EXPECT_EQ(g, slocum);
   EXPECT_EQ(s, flat);
   EXPECT_FALSE(c.Locate("/nonexistent.xml", &g, &s));
-  EXPECT_TRUE(ListModels("/nonexistent").gliders.empty());
+  EXPECT_TRUE(ListModels({"/nonexistent"}).gliders.empty());
+}
+
+TEST(ModelCatalog, AddedFoldersAndFilesAreListedBesideTheShippedOnes) {
+  // a user's folder with a glider of its own and one named like a shipped one, and its scene
+  const fs::path root = fs::temp_directory_path() / "user_models";
+  fs::remove_all(root);
+  for (const std::string name : {"mine", "seawing"}) {
+    fs::create_directories(root / name);
+    std::ofstream(root / name / (name + ".xml")) << "<mujoco/>";
+  }
+  fs::create_directories(root / "scenes" / "env");
+  std::ofstream(root / "scenes" / "env" / "reef.xml") << "<mujoco/>";
+  std::ofstream(root / "scenes" / "mine_reef.xml") << "<mujoco/>";
+
+  ModelCatalog c = ListModels({SourcePath("models"), root.string()});
+  ASSERT_EQ(c.gliders.size(), 6u);
+  EXPECT_EQ(c.gliders[4], "mine");
+  EXPECT_EQ(c.gliders[5], "seawing (" + root.string() + ")");  // not the shipped one
+  EXPECT_EQ(c.PathFor(5, 0), (root / "seawing" / "seawing.xml").string());
+  const int reef = static_cast<int>(
+      std::find(c.scenes.begin(), c.scenes.end(), "reef") - c.scenes.begin());
+  ASSERT_LT(reef, static_cast<int>(c.scenes.size()));
+  EXPECT_EQ(c.PathFor(4, reef), (root / "scenes" / "mine_reef.xml").string());
+  EXPECT_EQ(c.PathFor(3, reef), "");  // no reef scene for the shipped Slocum
+
+  // a model opened from elsewhere is listed under its own name, so the chooser names what flies
+  const std::string loose = WriteTemp("my_glider.xml", "<mujoco/>");
+  int g = -1, s = -1;
+  EXPECT_FALSE(c.Locate(loose, &g, &s));
+  c.AddFile(loose);
+  ASSERT_TRUE(c.Locate(loose, &g, &s));
+  EXPECT_EQ(c.gliders[g], "my_glider");
+  EXPECT_EQ(s, 0);
+  c.AddFile(loose);  // once only
+  c.AddFile(SourcePath("models/seaglider/seaglider.xml"));  // listed already
+  EXPECT_EQ(c.gliders.size(), 7u);
 }
 
 TEST(KeyboardDevice, StepsAxesFromWhereTheCommandsAre) {
