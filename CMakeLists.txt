@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(glider_sim LANGUAGES CXX)
+project(glider_sim VERSION 0.13.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,6 +25,8 @@ foreach(_data models maps missions)
   file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${_data}" "${CMAKE_BINARY_DIR}/share/glidersim/${_data}"
        SYMBOLIC)
 endforeach()
+# the MuJoCo this tree is built for, so Python can name it when another one is imported
+file(WRITE "${CMAKE_BINARY_DIR}/share/glidersim/mujoco-version" "${MUJOCO_VERSION}\n")
 # the plugin and apps find libmujoco in the venv by rpath
 set(CMAKE_BUILD_RPATH "${MUJOCO_PACKAGE_DIR}")
 
@@ -57,3 +59,5 @@ if(GLIDER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(Install)  # cmake --install: cmake/Install.cmake

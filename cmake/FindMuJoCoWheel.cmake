@@ -1,6 +1,13 @@
 # Locates MuJoCo from its PyPI wheel inside the project venv (the wheel ships no CMake config).
 # Sets MUJOCO_INCLUDE_DIR, MUJOCO_LIBRARY, MUJOCO_PACKAGE_DIR and the imported target mujoco::mujoco.
-set(GLIDER_PYTHON "${CMAKE_SOURCE_DIR}/.venv/bin/python" CACHE FILEPATH "python with the pinned mujoco wheel")
+# the project venv's python, or the one a wheel build runs in (scikit-build-core sets SKBUILD
+# and Python_EXECUTABLE, with mujoco-core among the build requirements)
+if(DEFINED SKBUILD AND DEFINED Python_EXECUTABLE)
+  set(_glider_python_default "${Python_EXECUTABLE}")
+else()
+  set(_glider_python_default "${CMAKE_SOURCE_DIR}/.venv/bin/python")
+endif()
+set(GLIDER_PYTHON "${_glider_python_default}" CACHE FILEPATH "python with the pinned mujoco wheel")
 execute_process(
   COMMAND "${GLIDER_PYTHON}" -c "import mujoco, os; print(os.path.dirname(mujoco.__file__)); print(mujoco.__version__)"
   OUTPUT_VARIABLE _mj_out RESULT_VARIABLE _mj_rc OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -11,7 +18,9 @@ string(REPLACE "\n" ";" _mj_lines "${_mj_out}")
 list(GET _mj_lines 0 MUJOCO_PACKAGE_DIR)
 list(GET _mj_lines 1 MUJOCO_VERSION)
 if(NOT MUJOCO_VERSION STREQUAL GLIDER_MUJOCO_VERSION)
-  message(FATAL_ERROR "venv has mujoco ${MUJOCO_VERSION}, the project pins ${GLIDER_MUJOCO_VERSION}")
+  message(FATAL_ERROR "${GLIDER_PYTHON} has mujoco ${MUJOCO_VERSION}, but this build is for "
+          "MuJoCo ${GLIDER_MUJOCO_VERSION}: install mujoco==${GLIDER_MUJOCO_VERSION} there, or "
+          "configure with -DGLIDER_MUJOCO_VERSION=${MUJOCO_VERSION} (README: supported versions)")
 endif()
 set(MUJOCO_INCLUDE_DIR "${MUJOCO_PACKAGE_DIR}/include")
 set(MUJOCO_LIBRARY "${MUJOCO_PACKAGE_DIR}/libmujoco.so.${MUJOCO_VERSION}")

@@ -10,7 +10,8 @@ add_library(glider_physics STATIC
   physics/rudder.cc
   physics/cross_flow.cc
   physics/seaglider_forces.cc)
-target_include_directories(glider_physics PUBLIC "${CMAKE_SOURCE_DIR}")
+target_include_directories(glider_physics PUBLIC "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>"
+                           "$<INSTALL_INTERFACE:include/glidersim>")
 target_link_libraries(glider_physics PUBLIC Eigen3::Eigen)
 
 # the MuJoCo glue, as a static library the tests can link and as the loadable plugin

@@ -1,8 +1,11 @@
-# the simulation library the runner, the viewer and the Python package share
-add_library(glider_sim STATIC plugin_library.cc glider_model.cc pitch_controller.cc
+# the simulation library the runner, the viewer and the Python package share; shared, so that
+# it finds the plugin and data next to itself for any program linking it (sim/install_layout.h)
+add_library(glider_sim SHARED plugin_library.cc glider_model.cc pitch_controller.cc
   schedule.cc current_ramp.cc flight.cc flight_flags.cc mujoco_guard.cc output_file.cc
   run_log.cc run.cc install_layout.cc)
 target_link_libraries(glider_sim PUBLIC glider_physics mujoco::mujoco ${CMAKE_DL_LIBS})
+set_target_properties(glider_sim PROPERTIES OUTPUT_NAME glidersim EXPORT_NAME sim)
+target_link_options(glider_sim PRIVATE "-Wl,--no-undefined")
 add_dependencies(glider_sim glider_plugin)  # found at run time in <prefix>/lib
 
 # the C interface the Python package loads with ctypes

@@ -44,3 +44,10 @@ endif()
 if(GLIDER_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
+
+# cmake --install, find_package(glidersim) from another project, a moved prefix (not in the
+# sanitizer build: its libraries need the sanitizer runtime the consumer does not link)
+if(NOT GLIDER_SANITIZE)
+  add_test(NAME install_test COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh"
+           "${CMAKE_BINARY_DIR}" "${CMAKE_SOURCE_DIR}")
+endif()

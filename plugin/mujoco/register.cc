@@ -34,6 +34,19 @@ bool InitInstance(const mjModel* m, mjData* d, int instance) {
 }  // namespace
 
 void HydroPlugin::RegisterPlugin() {
+  // MuJoCo's structs change between versions: a plugin built for another one would read the
+  // model wrongly, so it stays unregistered and says which version it needs
+  if (mj_version() != mjVERSION_HEADER) {
+    std::fprintf(stderr,
+                 "glider.hydro: built for MuJoCo %d.%d.%d, but this process runs MuJoCo %s; "
+                 "not registered (install that MuJoCo or rebuild the plugin)\n",
+                 mjVERSION_HEADER / 1000000, mjVERSION_HEADER / 1000 % 1000,
+                 mjVERSION_HEADER % 1000, mj_versionString());
+    return;
+  }
+  // a second copy of this library (say one in mujoco/plugin/ and the one glidersim loads)
+  // leaves the first registration alone: MuJoCo would abort on a second plugin of this name
+  if (mjp_getPlugin("glider.hydro", nullptr)) return;
   static std::vector<const char*> attributes = [] {
     std::vector<const char*> names;
     for (const ConfigKey& k : HydroConfigKeys()) names.push_back(k.name);

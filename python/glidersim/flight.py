@@ -6,7 +6,7 @@ import os
 import mujoco
 import numpy as np
 
-from glidersim import load_plugin, repo_path
+from glidersim import load_plugin, locations
 
 _lib = None
 
@@ -25,9 +25,10 @@ def _library():
     global _lib
     if _lib is None:
         load_plugin()
-        path = os.environ.get("GLIDERSIM_C") or repo_path("build", "lib", "libglidersim_c.so")
+        path = os.environ.get("GLIDERSIM_C") or locations.library("libglidersim_c.so")
         if not os.path.isfile(path):
-            raise FileNotFoundError(f"simulation library not found: {path} (run scripts/setup.sh)")
+            raise FileNotFoundError(f"simulation library not found: {path} (pip install the "
+                                    "project, or in a checkout run scripts/setup.sh)")
         lib = ctypes.CDLL(path)
         vp, cp, ip, dp = ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_double
         lib.glider_flight_create.restype = vp
