@@ -1,19 +1,22 @@
 """Example: fly the paper's Slocum through one dive and climb from a script, then print a summary.
 
-    .venv/bin/python python/examples/fly_dive.py
+    python python/examples/fly_dive.py            # glidersim pip-installed
+    .venv/bin/python python/examples/fly_dive.py  # in a checkout, after scripts/setup.sh
 """
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mujoco
 
-import mujoco  # noqa: E402
+try:
+    import glidersim
+except ImportError:  # not installed: the package of the checkout this example is in
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    import glidersim
 
-import glidersim  # noqa: E402
-
-model = glidersim.load_model(glidersim.repo_path("models", "slocum_paper", "slocum_paper.xml"))
+model = glidersim.load_model("slocum_paper")  # a shipped glider, by name
 data = mujoco.MjData(model)
-flight = glidersim.Flight(model, data, glidersim.repo_path("missions", "paper_cycle.csv"),
+flight = glidersim.Flight(model, data, glidersim.data_path("missions", "paper_cycle.csv"),
                           heading=0)
 rows = flight.run(log_interval=5)
 hold = rows[(rows["t"] >= 200) & (rows["t"] <= 250)]
