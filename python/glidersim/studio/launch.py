@@ -12,7 +12,7 @@ from mujoco.studio import viewer_protocol
 
 import glidersim
 from glidersim.flight import Flight, FlightError
-from glidersim.studio import py311_buffer
+from glidersim.studio import py311_buffer, web_display
 from glidersim.studio.flight_plugin import GliderFlight, check_speed
 from glidersim.studio.panel import GliderPanel
 
@@ -113,9 +113,11 @@ def config(args):
 def launch(args, plugins):
     """Starts the viewer (non-blocking) and asks for the model; returns Studio's ViewerHandle.
     The caller runs viewer_handle.run_sim_loop(handle) on the thread that owns the sim."""
-    if not args.web:
+    if args.web:
+        handle = web_display.launch(config(args), plugins)
+    else:
         py311_buffer.install()
-    handle = launch_passive.launch(config(args), plugins=plugins)
+        handle = launch_passive.launch(config(args), plugins=plugins)
     handle.dispatch(messages.LoadModelEvent(path=resolve_model(args.model)))
     return handle
 

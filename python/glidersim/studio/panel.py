@@ -10,7 +10,7 @@ from glidersim.studio.flight_plugin import MAX_SPEED, MIN_SPEED
 
 # (label, run CSV column, unit, format): what the pilot reads, as glider-viewer shows it
 STATE_ROWS = (
-    ("time", "t", "s", "%.1f"),
+    ("time", "t", "s", "%.2f"),  # to the step (dt 0.01 s): a copied line names its step
     ("depth", "depth", "m", "%.2f"),
     ("pitch", "pitch_deg", "deg", "%.2f"),
     ("roll", "roll_deg", "deg", "%.2f"),
