@@ -46,5 +46,5 @@ then
 fi
 
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DGLIDER_PYTHON="$root/$VENV/bin/python" \
-  -DGLIDER_MUJOCO_VERSION="$MUJOCO_VERSION" >/dev/null
+  -DGLIDER_MUJOCO_VERSION="$MUJOCO_VERSION" ${GLIDER_CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD" -j"$(nproc)"

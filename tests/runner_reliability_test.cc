@@ -96,7 +96,10 @@ TEST(RunnerReliability, DroppedContactsStopTheFlight) {
   const CliResult r = RunCli(scene + " --schedule " + sched + " --duration 60 --out " + out +
                              " --quiet");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("dropped contacts or constraints"), std::string::npos) << r.err;
+  // (3.x ran out of arena memory here instead)
+  EXPECT_TRUE(r.err.find("dropped contacts or constraints") != std::string::npos ||
+              (mj_version() < 4000000 && r.err.find("out of memory") != std::string::npos))
+      << r.err;
   EXPECT_NE(r.err.find("<size memory> is too small"), std::string::npos) << r.err;
   EXPECT_FALSE(Exists(out));
   EXPECT_TRUE(Exists(out + ".partial"));
