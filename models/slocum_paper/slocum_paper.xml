@@ -6,6 +6,9 @@
        every contact geom touching (14 contacts) took 52 KB (arena plus stack, measured):
        256 KB is five times that, and far below MuJoCo's 13 MB default per copy of the data -->
   <size memory="256K"/>
+  <!-- what MuJoCo's viewers frame when they open: the glider at its start (the compiler's own
+       guess for this file alone), not a scene's 1 km seabed that includes it -->
+  <statistic center="-0.15 0 0" extent="2"/>
   <!-- density and viscosity stay 0: the plugin models the water; wind is the ocean current -->
   <option timestep="0.01" integrator="implicitfast" gravity="0 0 -9.81"
           density="0" viscosity="0" wind="0 0 0"/>
