@@ -44,3 +44,12 @@ endif()
 if(GLIDER_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
+
+# the plugin loaded from a mujoco_plugin/ folder, as MuJoCo's simulate does: no test_util (it
+# loads the plugin itself), so this process registers glider.hydro from the folder's copy only
+add_executable(simulate_plugin_test simulate_plugin_test.cc)
+target_link_libraries(simulate_plugin_test PRIVATE mujoco::mujoco GTest::gtest_main)
+target_compile_definitions(simulate_plugin_test PRIVATE
+  GLIDER_PLUGIN_FILE="$<TARGET_FILE:glider_plugin>" GLIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(simulate_plugin_test glider_plugin)
+add_test(NAME simulate_plugin_test COMMAND simulate_plugin_test)
