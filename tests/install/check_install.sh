@@ -41,6 +41,10 @@ check() {  # the prefix as it is now
   rm -f "$work/run.csv"
 }
 check "$prefix"
+# the installed plugin, loaded as MuJoCo's simulate loads it (mj_loadAllPluginLibraries on a
+# mujoco_plugin/ folder), flies
+GLIDER_PLUGIN="$prefix/lib/libglider_plugin.so" "$build/bin/simulate_plugin_test" >/dev/null \
+  || fail "the installed plugin did not fly from a plugin folder"
 # moved: the consumer's own RUNPATH names the old prefix, so it finds the libraries by
 # LD_LIBRARY_PATH; the installed tree itself needs nothing
 mv "$prefix" "$work/moved"
