@@ -9,7 +9,7 @@ MUJOCO_VERSION="${GLIDER_MUJOCO_VERSION:-4.1.0}"   # default: GLIDER_MUJOCO_VERS
 VENV="${GLIDER_VENV:-.venv}"
 BUILD="${GLIDER_BUILD_DIR:-build}"
 APT_PACKAGES=(build-essential cmake pkg-config libeigen3-dev libglfw3-dev libusb-1.0-0-dev
-  libgtest-dev libbenchmark-dev libspnav-dev xvfb xauth python3-venv clang libclang-rt-14-dev
+  libgtest-dev libbenchmark-dev libspnav-dev liblodepng-dev xvfb xauth python3-venv clang libclang-rt-14-dev
   chromium chromium-driver)
 PY_PACKAGES=("mujoco==${MUJOCO_VERSION}" "numpy<3" "matplotlib>=3.7,<4" "pytest>=7,<9")
 
