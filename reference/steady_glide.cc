@@ -73,7 +73,11 @@ SteadyGlide steady_glide(const Params& p, double theta, double m_b) {
 }
 
 double trim_mass_position(const Params& p, double theta, double m_b, bool include_munk) {
-  const SteadyGlide s = steady_glide(p, theta, m_b);
+  return trim_mass_position(p, theta, steady_glide(p, theta, m_b), include_munk);
+}
+
+double trim_mass_position(const Params& p, double theta, const SteadyGlide& s,
+                          bool include_munk) {
   const Vec3 V = s.V * Vec3(std::cos(s.alpha), 0.0, std::sin(s.alpha));
   const Vec3 k_body = R_EB(Vec3(0.0, theta, 0.0)).transpose() * Vec3::UnitZ();
 

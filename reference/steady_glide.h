@@ -32,6 +32,10 @@ SteadyGlide seaglider_steady_glide(double hd_a, double hd_b, double hd_c, double
                                    double rho, double g, double theta, double m_b);
 
 double trim_mass_position(const Params& p, double theta, double m_b, bool include_munk = true);
+// the same for a steady glide solved by another law (the Seaglider's): only its V and alpha
+// enter, the moments are the K-form's
+double trim_mass_position(const Params& p, double theta, const SteadyGlide& s,
+                          bool include_munk = true);
 
 }  // namespace glider::reference
 

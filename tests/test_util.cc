@@ -2,8 +2,6 @@
 
 #include <fstream>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <sstream>
 
 #include "sim/plugin_library.h"
@@ -69,20 +67,6 @@ std::vector<std::string> MujocoTest::TakeWarnings() {
   std::vector<std::string> w;
   w.swap(Warnings());
   return w;
-}
-
-double FullLagRadius(const mjModel* m, mjData* d, const sim::GliderModel& g,
-                     const Eigen::Matrix<double, 6, 6>& M_res) {
-  mj_forward(m, d);
-  Eigen::MatrixXd M(m->nv, m->nv);
-  mj_fullM(m, d, M.data());  // symmetric, so row/column order does not matter
-  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * g.hull);
-  const Eigen::Matrix3d T = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6, m->nv);
-  S.block<3, 3>(0, g.hull_dof) = T * R_WB.transpose();  // world linear velocity -> body FRD
-  S.block<3, 3>(3, g.hull_dof + 3) = T;                  // body FLU angular velocity -> FRD
-  const Eigen::MatrixXd G = M.ldlt().solve(S.transpose() * M_res * S);
-  return G.eigenvalues().cwiseAbs().maxCoeff();
 }
 
 sim::ModelPtr LoadSlocum() {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "sim/added_mass_margin.h"
 #include "sim/glider_model.h"
 
 namespace glider::testing {
@@ -35,10 +36,8 @@ class MujocoTest : public ::testing::Test {
   std::vector<std::string> TakeWarnings();
 };
 
-// spectral radius of the lagged added-mass feedback M^-1 S^T M_res S with MuJoCo's full mass
-// matrix at d's qpos (internal joints free); S maps qvel to the hull's FRD twist at its origin
-double FullLagRadius(const mjModel* m, mjData* d, const sim::GliderModel& g,
-                     const Eigen::Matrix<double, 6, 6>& M_res);
+// the lag spectral radius with MuJoCo's full mass matrix (sim/added_mass_margin.h)
+using sim::FullLagRadius;
 
 // the paper's Slocum, loaded (fails the test if it does not load)
 sim::ModelPtr LoadSlocum();

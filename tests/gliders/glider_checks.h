@@ -21,7 +21,8 @@
 #include "reference/zhang_reference.h"
 #include "sim/flight.h"
 #include "sim/glider_model.h"
-#include "plugin/mujoco/hydro_plugin.h"
+#include "sim/lateral_kick.h"
+#include "sim/model_params.h"
 #include "sim/schedule.h"
 #include "test_util.h"
 
@@ -29,16 +30,8 @@ namespace glider::testing {
 
 constexpr double kDegree = M_PI / 180;
 
-// the numbers of a plugin config key (empty if the key is absent)
-inline std::vector<double> ConfigNumbers(const mjModel* m, int instance, const char* key) {
-  std::vector<double> out;
-  const char* text = mj_getPluginConfig(m, instance, key);
-  if (!text) return out;
-  std::istringstream in(text);
-  double v;
-  while (in >> v) out.push_back(v);
-  return out;
-}
+using sim::ConfigNumbers;
+using sim::MovableMassBody;
 
 // one number of a config key (NaN and a test failure if it is not exactly one number)
 inline double ConfigNumber(const mjModel* m, int instance, const char* key) {
@@ -52,68 +45,13 @@ inline int MovableMassBody(const mjModel* m, const sim::GliderModel& g) {
   return m->jnt_bodyid[m->actuator_trnid[2 * g.mass_x]];
 }
 
-// the model's own parameters in the reference model's form (paper frames: FRD about the CB):
-// masses and inertias from the hull and movable-mass bodies, everything else from the config
+// the model's own parameters in the reference model's form (sim/model_params.h; fails the
+// test if the model lacks them)
 inline reference::Params ParamsFromModel(const mjModel* m, const sim::GliderModel& g) {
-  reference::Params p;
-  const int hull = g.hull, mover = MovableMassBody(m, g);
-  const mjtNum* ip = m->body_ipos + 3 * hull;
-  p.m_s = m->body_mass[hull];
-  p.r_s = reference::Vec3(ip[0], -ip[1], -ip[2]);  // FLU -> FRD
-  const mjtNum* I = m->body_inertia + 3 * hull;
-  p.I_s = reference::diag3(I[0], I[1], I[2]);
-  p.m_r = m->body_mass[mover];
-  p.R_r = -m->body_ipos[3 * mover + 2];  // FLU z = -R_r below the axis
-  const mjtNum* Ir = m->body_inertia + 3 * mover;
-  p.I_r0 = reference::diag3(Ir[0], Ir[1], Ir[2]);
-  const std::vector<double> M_A = ConfigNumbers(m, g.instance, "M_A");
-  const std::vector<double> I_A = ConfigNumbers(m, g.instance, "I_A");
-  EXPECT_EQ(M_A.size(), 3u);
-  EXPECT_EQ(I_A.size(), 3u);
-  if (M_A.size() == 3) p.M_A = reference::Vec3(M_A[0], M_A[1], M_A[2]);
-  if (I_A.size() == 3) p.I_A = reference::Vec3(I_A[0], I_A[1], I_A[2]);
-  p.N_vdot = ConfigNumber(m, g.instance, "N_vdot");
-  p.Z_qdot = ConfigNumber(m, g.instance, "Z_qdot");
-  p.K_D0 = ConfigNumber(m, g.instance, "K_D0");
-  p.K_D = ConfigNumber(m, g.instance, "K_D");
-  p.K_beta = ConfigNumber(m, g.instance, "K_beta");
-  p.K_L0 = ConfigNumber(m, g.instance, "K_L0");
-  p.K_alpha = ConfigNumber(m, g.instance, "K_alpha");
-  p.K_MR = ConfigNumber(m, g.instance, "K_MR");
-  p.K_p = ConfigNumber(m, g.instance, "K_p");
-  p.K_M0 = ConfigNumber(m, g.instance, "K_M0");
-  p.K_M = ConfigNumber(m, g.instance, "K_M");
-  p.K_q = ConfigNumber(m, g.instance, "K_q");
-  p.K_MY = ConfigNumber(m, g.instance, "K_MY");
-  p.K_r = ConfigNumber(m, g.instance, "K_r");
-  p.g = -m->opt.gravity[2];
-  const std::vector<double> rho = ConfigNumbers(m, g.instance, "water_density");
-  p.rho = rho.size() == 1 ? rho[0] : 1025;
-  // the high-incidence shape; without a hull cylinder the extension is off
-  reference::Shape shape;
-  const std::vector<double> length = ConfigNumbers(m, g.instance, "hull_length");
-  const std::vector<double> radius = ConfigNumbers(m, g.instance, "hull_radius");
-  if (length.size() == 1 && radius.size() == 1) {
-    shape.hull_length = length[0];
-    shape.hull_radius = radius[0];
-    const std::vector<double> area = ConfigNumbers(m, g.instance, "wing_area");
-    if (area.size() == 1) {
-      shape.wing_area = area[0];
-      shape.wing_span = ConfigNumber(m, g.instance, "wing_span");
-      const std::vector<double> at = ConfigNumbers(m, g.instance, "wing_position");
-      if (at.size() == 3) shape.wing_position = reference::Vec3(at[0], at[1], at[2]);
-    }
-    const std::vector<double> fin = ConfigNumbers(m, g.instance, "rudder_area");
-    const std::vector<double> fin_at = ConfigNumbers(m, g.instance, "rudder_position");
-    if (fin.size() == 1 && fin_at.size() == 3) {
-      shape.fin_area = fin[0];
-      shape.fin_position = reference::Vec3(fin_at[0], fin_at[1], fin_at[2]);
-    }
-  }
-  const std::vector<double> sideslip = ConfigNumbers(m, g.instance, "sideslip_drag");
-  shape.sideslip_drag = sideslip.size() == 1 && sideslip[0] == 1;
-  p.shape = shape;
-  return p;
+  std::string error;
+  const std::optional<reference::Params> p = sim::ParamsFromModel(m, g, &error);
+  EXPECT_TRUE(p) << error;
+  return p ? *p : reference::Params{};
 }
 
 // a flight of model m through schedule text (fails the test and returns null on error)
@@ -212,19 +150,7 @@ inline SlipResponse KickSideslip(mjModel* m, mjData* d, const sim::GliderModel& 
   if (!f) return {};
   FlyTo(f.get(), d, 600);
   mj_forward(m, d);
-  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * g.hull);
-  const Eigen::Vector3d v = R.transpose() * Eigen::Map<const Eigen::Vector3d>(d->qvel + g.hull_dof);
-  const double V = v.norm(), a = std::atan2(-v.z(), v.x()), b = 3 * kDegree;
-  // FRD [V ca cb, V sb, V sa cb] in FLU
-  const Eigen::Vector3d flu(V * std::cos(a) * std::cos(b), -V * std::sin(b),
-                            -V * std::sin(a) * std::cos(b));
-  const Eigen::Vector3d world = R * flu;
-  for (int i = 0; i < 3; ++i) {
-    d->qvel[g.hull_dof + i] = world[i];
-    // the plugin's lagged acceleration sees no spurious step: its last velocity is the new one
-    d->plugin_state[m->plugin_stateadr[g.instance] +
-                    mujoco::plugin::glider::HydroPlugin::kVel + i] = world[i];
-  }
+  sim::KickLateral(m, d, g, 3 * kDegree, 0);
   const double heading0 = f->State().heading_deg;
   SlipResponse r;
   double peak1 = 0, peak3 = 0;

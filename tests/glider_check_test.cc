@@ -1,0 +1,206 @@
+// glider-check (sim/model_check.h): every shipped glider passes every check; a model broken in
+// one way fails the check for that way and not the others; bad input is exit 2 with no output.
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli_util.h"
+#include "sim/check_table.h"
+#include "sim/model_check.h"
+#include "test_util.h"
+
+namespace glider::testing {
+namespace {
+
+// the flights at 0.1 s (within every glider's max_timestep): steady states and stability do not
+// depend on the step, and the suite stays fast
+sim::CheckOptions Fast() {
+  sim::CheckOptions o;
+  o.dt = 0.1;
+  return o;
+}
+
+CliResult RunCheck(const std::string& args) { return RunCommand(GLIDER_CHECK_BIN, args); }
+
+// the checks (1-6) whose rows failed
+std::set<int> FailedChecks(const sim::CheckReport& r) {
+  std::set<int> out;
+  for (const sim::CheckRow& row : r.rows) {
+    if (!row.pass) out.insert(row.check);
+  }
+  return out;
+}
+
+sim::CheckReport CheckXml(const std::string& xml) {
+  std::string error;
+  sim::ModelPtr m = LoadXmlString(xml, &error);
+  EXPECT_TRUE(m) << error;
+  if (!m) return {};
+  sim::DataPtr d(mj_makeData(m.get()));
+  const std::optional<sim::CheckReport> r = sim::CheckModel(m.get(), d.get(), "variant", Fast(),
+                                                            &error);
+  EXPECT_TRUE(r) << error;
+  if (!r) return {};
+  std::fputs(sim::CheckTable(*r).c_str(), stdout);
+  return *r;
+}
+
+const std::string kTemplate = "models/template/glider_template.xml";
+
+class ShippedGlider : public MujocoTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(ShippedGlider, PassesEveryCheck) {
+  std::string error;
+  const std::optional<sim::CheckReport> r = sim::CheckModelFile(SourcePath(GetParam()), Fast(),
+                                                                &error);
+  ASSERT_TRUE(r) << error;
+  std::fputs(sim::CheckTable(*r).c_str(), stdout);
+  std::set<int> checks;
+  for (const sim::CheckRow& row : r->rows) {
+    checks.insert(row.check);
+    EXPECT_TRUE(row.pass) << row.name << ": " << row.measured << " (limit " << row.limit << ")";
+  }
+  EXPECT_EQ(checks, (std::set<int>{1, 2, 3, 4, 5, 6}));  // every check ran
+  EXPECT_TRUE(r->passed());
+  EXPECT_GE(r->derived.size(), 5u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ShippedGlider,
+                         ::testing::Values("models/slocum_paper/slocum_paper.xml",
+                                           "models/slocum_calibrated/slocum_calibrated.xml",
+                                           "models/seaglider/seaglider.xml",
+                                           "models/seawing/seawing.xml", kTemplate.c_str()));
+
+class BrokenGlider : public MujocoTest {};
+
+TEST_F(BrokenGlider, BallastOffFailsNeutralBuoyancyOnly) {
+  // 0.5 L too much volume: 0.5 kg light at zero bladder
+  const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
+                                      "key=\"volume\" value=\"0.057\"",
+                                      "key=\"volume\" value=\"0.0575\"");
+  const sim::CheckReport r = CheckXml(xml);
+  ASSERT_FALSE(r.rows.empty());
+  EXPECT_FALSE(r.passed());
+  bool named = false;
+  for (const sim::CheckRow& row : r.rows) {
+    if (row.name == "at rest: net buoyancy at zero bladder") {
+      named = true;
+      EXPECT_FALSE(row.pass);
+      EXPECT_NE(row.measured.find("-0.5000 kg (light"), std::string::npos) << row.measured;
+    }
+  }
+  EXPECT_TRUE(named);
+  // the flights trim m_b from the sensed value, so only the ballast row is wrong
+  EXPECT_EQ(FailedChecks(r), std::set<int>{2});
+  // and the derived neutral volume is the one to write back
+  bool volume = false;
+  for (const sim::DerivedNumber& n : r.derived) {
+    if (n.name.find("neutral volume") == 0) {
+      volume = true;
+      EXPECT_EQ(n.value.find("0.057 m^3"), 0u) << n.value;
+    }
+  }
+  EXPECT_TRUE(volume);
+}
+
+TEST_F(BrokenGlider, MassOffItsNeutralPlaceFailsTheStaticPitch) {
+  // the battery 3 cm forward of r_rx0: the glider settles nose down
+  const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
+                                      "<body name=\"movable_mass\" pos=\"0.4016 0 0\">",
+                                      "<body name=\"movable_mass\" pos=\"0.4316 0 0\">");
+  const sim::CheckReport r = CheckXml(xml);
+  for (const sim::CheckRow& row : r.rows) {
+    if (row.name.find("static pitch") != std::string::npos) EXPECT_FALSE(row.pass) << row.measured;
+    if (row.name.find("static roll") != std::string::npos) EXPECT_TRUE(row.pass) << row.measured;
+    if (row.check == 3) EXPECT_TRUE(row.pass) << row.name;
+  }
+  bool derived = false;
+  for (const sim::DerivedNumber& n : r.derived) {
+    if (n.name.find("neutral mass position") == 0) {
+      derived = true;
+      EXPECT_EQ(n.value.find("0.40160 m"), 0u) << n.value;
+    }
+  }
+  EXPECT_TRUE(derived);
+}
+
+TEST_F(BrokenGlider, SmallWeldedShareFailsTheAddedMassMargin) {
+  // a welded share the plugin still accepts (radius below 0.85) but without the margin
+  const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
+                                      "mass=\"37.5\" diaginertia=\"0.4 0.5 0.7\"",
+                                      "mass=\"WELDED\" diaginertia=\"0.4 0.5 0.7\"");
+  const sim::CheckReport r = CheckXml(xml);
+  ASSERT_FALSE(r.rows.empty());
+  EXPECT_TRUE(FailedChecks(r).count(3));
+  EXPECT_FALSE(FailedChecks(r).count(2));
+}
+
+TEST(GliderCheckCli, PassingModelExitsZeroWithTheTableAndJson) {
+  const std::string json = TempDir() + "/slocum_check.json";
+  const CliResult r = RunCheck(SourcePath("models/slocum_paper/slocum_paper.xml") +
+                               " --dt 0.1 --json " + json);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos);
+  EXPECT_EQ(r.out.find("FAIL"), std::string::npos);
+  EXPECT_NE(r.out.find("checks passed"), std::string::npos);
+  ASSERT_TRUE(Exists(json));
+  const std::string text = ReadFile(json);
+  EXPECT_NE(text.find("\"passed\": true"), std::string::npos);
+  EXPECT_NE(text.find("\"check\": 6"), std::string::npos);
+}
+
+TEST(GliderCheckCli, FailedCheckExitsOneNamingIt) {
+  const std::string path = Write("light_glider.xml",
+                                 ReplaceOnce(ReadFile(SourcePath(kTemplate)),
+                                             "key=\"volume\" value=\"0.057\"",
+                                             "key=\"volume\" value=\"0.0575\""));
+  const std::string json = TempDir() + "/light.json";
+  const CliResult r = RunCheck(path + " --dt 0.1 --json " + json);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  const size_t row = r.out.find("at rest: net buoyancy at zero bladder");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+  EXPECT_NE(line.find("FAIL"), std::string::npos) << line;
+  EXPECT_NE(r.out.find("1 of "), std::string::npos) << r.out;
+  ASSERT_TRUE(Exists(json));  // the report is written, failed or not
+  EXPECT_NE(ReadFile(json).find("\"passed\": false"), std::string::npos);
+}
+
+TEST(GliderCheckCli, InputErrorsExitTwoWithNoOutput) {
+  const std::string no_plugin = Write("no_plugin.xml",
+      "<mujoco><worldbody><body><freejoint/><geom size=\"0.1\"/></body></worldbody></mujoco>");
+  const std::string broken = Write("broken.xml", "<mujoco><worldbody><body>");
+  const std::string slocum = SourcePath("models/slocum_paper/slocum_paper.xml");
+  struct Case { std::string args, message; };
+  for (const Case& c : {Case{"", "no model given"},
+                        Case{TempDir() + "/missing.xml", "cannot open model file"},
+                        Case{no_plugin, "no glider.hydro plugin"},
+                        Case{broken, "broken.xml"},
+                        Case{slocum + " --pitch 10", "--pitch"},
+                        Case{slocum + " --pitch", "--pitch needs"},
+                        Case{slocum + " --mb -1", "--mb"},
+                        Case{slocum + " --mb 5", "mb_kg"},
+                        Case{slocum + " --dt 0.5", "max_timestep"},
+                        Case{slocum + " --frobnicate", "unknown option --frobnicate"}}) {
+    const std::string json = TempDir() + "/never.json";
+    const CliResult r = RunCheck(c.args + " --json " + json);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << c.args;
+    EXPECT_FALSE(Exists(json)) << c.args;
+  }
+}
+
+TEST(GliderCheckCli, HelpNamesEveryCheckAndOption) {
+  const CliResult r = RunCheck("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* word : {"--pitch", "--mb", "--dt", "--json", "neutral", "lag spectral radius",
+                           "analytic", "sideslip", "turn"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  }
+}
+
+}  // namespace
+}  // namespace glider::testing
