@@ -51,9 +51,10 @@ const std::string kTemplate = "models/template/glider_template.xml";
 
 class ShippedGlider : public MujocoTest, public ::testing::WithParamInterface<const char*> {};
 
-TEST_P(ShippedGlider, PassesEveryCheck) {
+TEST_P(ShippedGlider, PassesEveryCheckAtItsOwnTimestep) {
+  // as glider-check flies them by default (about 3.5 s each)
   std::string error;
-  const std::optional<sim::CheckReport> r = sim::CheckModelFile(SourcePath(GetParam()), Fast(),
+  const std::optional<sim::CheckReport> r = sim::CheckModelFile(SourcePath(GetParam()), {},
                                                                 &error);
   ASSERT_TRUE(r) << error;
   std::fputs(sim::CheckTable(*r).c_str(), stdout);
@@ -75,11 +76,11 @@ INSTANTIATE_TEST_SUITE_P(Models, ShippedGlider,
 
 class BrokenGlider : public MujocoTest {};
 
-TEST_F(BrokenGlider, BallastOffFailsNeutralBuoyancyOnly) {
-  // 0.5 L too much volume: 0.5 kg light at zero bladder
+TEST_F(BrokenGlider, BallastOffFailsTheAtRestCheckOnly) {
+  // 0.1 L too much volume: 0.1 kg light at zero bladder (inside the pump's 0.27 kg)
   const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
                                       "key=\"volume\" value=\"0.057\"",
-                                      "key=\"volume\" value=\"0.0575\"");
+                                      "key=\"volume\" value=\"0.0571\"");
   const sim::CheckReport r = CheckXml(xml);
   ASSERT_FALSE(r.rows.empty());
   EXPECT_FALSE(r.passed());
@@ -88,11 +89,12 @@ TEST_F(BrokenGlider, BallastOffFailsNeutralBuoyancyOnly) {
     if (row.name == "at rest: net buoyancy at zero bladder") {
       named = true;
       EXPECT_FALSE(row.pass);
-      EXPECT_NE(row.measured.find("-0.5000 kg (light"), std::string::npos) << row.measured;
+      EXPECT_NE(row.measured.find("-0.1000 kg (light"), std::string::npos) << row.measured;
     }
   }
   EXPECT_TRUE(named);
-  // the flights trim m_b from the sensed value, so only the ballast row is wrong
+  // the flights trim m_b from the sensed value, so only the rest check fails (rising, it
+  // also pitches)
   EXPECT_EQ(FailedChecks(r), std::set<int>{2});
   // and the derived neutral volume is the one to write back
   bool volume = false;
@@ -127,14 +129,40 @@ TEST_F(BrokenGlider, MassOffItsNeutralPlaceFailsTheStaticPitch) {
 }
 
 TEST_F(BrokenGlider, SmallWeldedShareFailsTheAddedMassMargin) {
-  // a welded share the plugin still accepts (radius below 0.85) but without the margin
+  // 15 kg welded instead of 37.5: the plugin still accepts it (radius 0.77 < 0.85) and it
+  // flies, but without the margin
   const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
                                       "mass=\"37.5\" diaginertia=\"0.4 0.5 0.7\"",
-                                      "mass=\"WELDED\" diaginertia=\"0.4 0.5 0.7\"");
+                                      "mass=\"15\" diaginertia=\"0.4 0.5 0.7\"");
   const sim::CheckReport r = CheckXml(xml);
   ASSERT_FALSE(r.rows.empty());
-  EXPECT_TRUE(FailedChecks(r).count(3));
-  EXPECT_FALSE(FailedChecks(r).count(2));
+  EXPECT_EQ(FailedChecks(r), std::set<int>{3});
+  // the share to put there instead
+  bool derived = false;
+  for (const sim::DerivedNumber& n : r.derived) {
+    if (n.name.find("welded added-mass share") == 0) {
+      derived = true;
+      EXPECT_EQ(n.value.find("mass 37.5 kg"), 0u) << n.value;
+      EXPECT_NE(n.value.find("model: 15 kg"), std::string::npos) << n.value;
+    }
+  }
+  EXPECT_TRUE(derived);
+}
+
+TEST_F(BrokenGlider, LateralSignsFailTheirChecks) {
+  const std::string xml = ReadFile(SourcePath(kTemplate));
+  // the paper's printed K_beta sign, a side force into the sideslip: the rudder turns the
+  // glider the wrong way, and fast, while the straight glides stay as they were
+  const sim::CheckReport wrong_side = CheckXml(
+      ReplaceOnce(xml, "\"K_beta\" value=\"-43.2\"", "\"K_beta\" value=\"43.2\""));
+  EXPECT_EQ(FailedChecks(wrong_side), std::set<int>{6});
+  // a yaw moment turning the nose out of the flow: a kicked sideslip grows (and the straight
+  // glide itself does not hold)
+  const sim::CheckReport unstable = CheckXml(
+      ReplaceOnce(xml, "\"K_MY\" value=\"79\"", "\"K_MY\" value=\"-79\""));
+  EXPECT_TRUE(FailedChecks(unstable).count(5));
+  EXPECT_FALSE(FailedChecks(unstable).count(2));
+  EXPECT_FALSE(FailedChecks(unstable).count(3));
 }
 
 TEST(GliderCheckCli, PassingModelExitsZeroWithTheTableAndJson) {
@@ -155,7 +183,7 @@ TEST(GliderCheckCli, FailedCheckExitsOneNamingIt) {
   const std::string path = Write("light_glider.xml",
                                  ReplaceOnce(ReadFile(SourcePath(kTemplate)),
                                              "key=\"volume\" value=\"0.057\"",
-                                             "key=\"volume\" value=\"0.0575\""));
+                                             "key=\"volume\" value=\"0.0571\""));
   const std::string json = TempDir() + "/light.json";
   const CliResult r = RunCheck(path + " --dt 0.1 --json " + json);
   EXPECT_EQ(r.status, 1) << r.out << r.err;
@@ -163,7 +191,7 @@ TEST(GliderCheckCli, FailedCheckExitsOneNamingIt) {
   ASSERT_NE(row, std::string::npos) << r.out;
   const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
   EXPECT_NE(line.find("FAIL"), std::string::npos) << line;
-  EXPECT_NE(r.out.find("1 of "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("checks FAILED"), std::string::npos) << r.out;
   ASSERT_TRUE(Exists(json));  // the report is written, failed or not
   EXPECT_NE(ReadFile(json).find("\"passed\": false"), std::string::npos);
 }
