@@ -33,6 +33,15 @@ std::set<int> FailedChecks(const sim::CheckReport& r) {
   return out;
 }
 
+// the value of the derived number whose name starts with `name` ("" and a failure if none)
+std::string Derived(const sim::CheckReport& r, const std::string& name) {
+  for (const sim::DerivedNumber& n : r.derived) {
+    if (n.name.compare(0, name.size(), name) == 0) return n.value;
+  }
+  ADD_FAILURE() << "no derived number " << name;
+  return "";
+}
+
 sim::CheckReport CheckXml(const std::string& xml) {
   std::string error;
   sim::ModelPtr m = LoadXmlString(xml, &error);
@@ -48,6 +57,11 @@ sim::CheckReport CheckXml(const std::string& xml) {
 }
 
 const std::string kTemplate = "models/template/glider_template.xml";
+
+// the template with one text replaced, checked
+sim::CheckReport CheckTemplateWith(const std::string& from, const std::string& to) {
+  return CheckXml(ReplaceOnce(ReadFile(SourcePath(kTemplate)), from, to));
+}
 
 class ShippedGlider : public MujocoTest, public ::testing::WithParamInterface<const char*> {};
 
@@ -78,10 +92,9 @@ class BrokenGlider : public MujocoTest {};
 
 TEST_F(BrokenGlider, BallastOffFailsTheAtRestCheckOnly) {
   // 0.1 L too much volume: 0.1 kg light at zero bladder (inside the pump's 0.27 kg)
-  const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
-                                      "key=\"volume\" value=\"0.057\"",
-                                      "key=\"volume\" value=\"0.0571\"");
-  const sim::CheckReport r = CheckXml(xml);
+  const sim::CheckReport r =
+      CheckTemplateWith("key=\"volume\" value=\"0.057\"",
+                        "key=\"volume\" value=\"0.0571\"");
   ASSERT_FALSE(r.rows.empty());
   EXPECT_FALSE(r.passed());
   bool named = false;
@@ -97,69 +110,47 @@ TEST_F(BrokenGlider, BallastOffFailsTheAtRestCheckOnly) {
   // also pitches)
   EXPECT_EQ(FailedChecks(r), std::set<int>{2});
   // and the derived neutral volume is the one to write back
-  bool volume = false;
-  for (const sim::DerivedNumber& n : r.derived) {
-    if (n.name.find("neutral volume") == 0) {
-      volume = true;
-      EXPECT_EQ(n.value.find("0.057 m^3"), 0u) << n.value;
-    }
-  }
-  EXPECT_TRUE(volume);
+  EXPECT_EQ(Derived(r, "neutral volume").find("0.057 m^3"), 0u) << Derived(r, "neutral volume");
 }
 
 TEST_F(BrokenGlider, MassOffItsNeutralPlaceFailsTheStaticPitch) {
   // the battery 3 cm forward of r_rx0: the glider settles nose down
-  const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
-                                      "<body name=\"movable_mass\" pos=\"0.4016 0 0\">",
-                                      "<body name=\"movable_mass\" pos=\"0.4316 0 0\">");
-  const sim::CheckReport r = CheckXml(xml);
+  const sim::CheckReport r =
+      CheckTemplateWith("<body name=\"movable_mass\" pos=\"0.4016 0 0\">",
+                        "<body name=\"movable_mass\" pos=\"0.4316 0 0\">");
   for (const sim::CheckRow& row : r.rows) {
     if (row.name.find("static pitch") != std::string::npos) EXPECT_FALSE(row.pass) << row.measured;
     if (row.name.find("static roll") != std::string::npos) EXPECT_TRUE(row.pass) << row.measured;
     if (row.check == 3) EXPECT_TRUE(row.pass) << row.name;
   }
-  bool derived = false;
-  for (const sim::DerivedNumber& n : r.derived) {
-    if (n.name.find("neutral mass position") == 0) {
-      derived = true;
-      EXPECT_EQ(n.value.find("0.40160 m"), 0u) << n.value;
-    }
-  }
-  EXPECT_TRUE(derived);
+  const std::string neutral = Derived(r, "neutral mass position");
+  EXPECT_EQ(neutral.find("0.40160 m"), 0u) << neutral;
 }
 
 TEST_F(BrokenGlider, SmallWeldedShareFailsTheAddedMassMargin) {
   // 15 kg welded instead of 37.5: the plugin still accepts it (radius 0.77 < 0.85) and it
   // flies, but without the margin
-  const std::string xml = ReplaceOnce(ReadFile(SourcePath(kTemplate)),
-                                      "mass=\"37.5\" diaginertia=\"0.4 0.5 0.7\"",
-                                      "mass=\"15\" diaginertia=\"0.4 0.5 0.7\"");
-  const sim::CheckReport r = CheckXml(xml);
+  const sim::CheckReport r =
+      CheckTemplateWith("mass=\"37.5\" diaginertia=\"0.4 0.5 0.7\"",
+                        "mass=\"15\" diaginertia=\"0.4 0.5 0.7\"");
   ASSERT_FALSE(r.rows.empty());
   EXPECT_EQ(FailedChecks(r), std::set<int>{3});
   // the share to put there instead
-  bool derived = false;
-  for (const sim::DerivedNumber& n : r.derived) {
-    if (n.name.find("welded added-mass share") == 0) {
-      derived = true;
-      EXPECT_EQ(n.value.find("mass 37.5 kg"), 0u) << n.value;
-      EXPECT_NE(n.value.find("model: 15 kg"), std::string::npos) << n.value;
-    }
-  }
-  EXPECT_TRUE(derived);
+  const std::string share = Derived(r, "welded added-mass share");
+  EXPECT_EQ(share.find("mass 37.5 kg"), 0u) << share;
+  EXPECT_NE(share.find("model: 15 kg"), std::string::npos) << share;
 }
 
 TEST_F(BrokenGlider, LateralSignsFailTheirChecks) {
-  const std::string xml = ReadFile(SourcePath(kTemplate));
   // the paper's printed K_beta sign, a side force into the sideslip: the rudder turns the
   // glider the wrong way, and fast, while the straight glides stay as they were
-  const sim::CheckReport wrong_side = CheckXml(
-      ReplaceOnce(xml, "\"K_beta\" value=\"-43.2\"", "\"K_beta\" value=\"43.2\""));
+  const sim::CheckReport wrong_side =
+      CheckTemplateWith("\"K_beta\" value=\"-43.2\"", "\"K_beta\" value=\"43.2\"");
   EXPECT_EQ(FailedChecks(wrong_side), std::set<int>{6});
   // a yaw moment turning the nose out of the flow: a kicked sideslip grows (and the straight
   // glide itself does not hold)
-  const sim::CheckReport unstable = CheckXml(
-      ReplaceOnce(xml, "\"K_MY\" value=\"79\"", "\"K_MY\" value=\"-79\""));
+  const sim::CheckReport unstable =
+      CheckTemplateWith("\"K_MY\" value=\"79\"", "\"K_MY\" value=\"-79\"");
   EXPECT_TRUE(FailedChecks(unstable).count(5));
   EXPECT_FALSE(FailedChecks(unstable).count(2));
   EXPECT_FALSE(FailedChecks(unstable).count(3));

@@ -1,7 +1,8 @@
 <!-- Template for a new glider for the glider.hydro plugin. As shipped it is the paper's Slocum
      (Lopez-Segovia et al. 2017, Tables 1-2, as in ../slocum_paper/slocum_paper.xml), so it loads
      and flies as it is. Copy it to models/<name>/<name>.xml and change every place marked EDIT;
-     ../README.md says what each number is, where to find it and how to check the result.
+     ../README.md says what each number is and where to find it; build/bin/glider-check on the
+     copy prints the derived ones and checks the result.
      Conventions: SI units, angles in radians. The hull body's frame is FLU (x forward, y left,
      z up) with its origin at the centre of buoyancy (CB); papers usually give body vectors in FRD
      (x forward, y starboard, z down): change the sign of y and z, e.g. FRD [-0.0753, 0, 0.0032]
@@ -19,8 +20,8 @@
   <extension>
     <plugin plugin="glider.hydro">
       <instance name="template_hydro">  <!-- EDIT: a name, used again below (2 places) -->
-        <!-- EDIT: displaced volume at zero bladder = displaced mass m / water_density; for a
-             glider neutral at zero bladder m = m_s + m_r (the two masses below) -->
+        <!-- EDIT: displaced volume at zero bladder = displaced mass m / water_density, neutral
+             at zero bladder (m = m_s + m_r, the two masses below): glider-check prints it -->
         <config key="volume" value="0.057"/>
         <!-- EDIT: the density the source's numbers belong to (1000 in the paper, about 1025 at sea) -->
         <config key="water_density" value="1000"/>
@@ -117,14 +118,14 @@
               material="dark"/>
       </body>
       <!-- isotropic share of M_A carried as rigid inertia at the CB (no weight: gravcomp="1").
-           EDIT: mass m_iso = (min + max of diag M_A) / 2 (here (5 + 70)/2), inertia J = I_A; if
-           I_A breaks the triangle inequality, lower its largest entry to the sum of the other two
-           (the plugin feeds the rest back). Check the lag spectral radius (README). -->
+           EDIT: mass m_iso and inertia J as glider-check prints them (m_iso = (min + max of
+           diag M_A) / 2, J = I_A within the triangle inequality; the plugin feeds the rest back);
+           it also checks the lag spectral radius (README). -->
       <body name="added_mass" gravcomp="1">
         <inertial pos="0 0 0" mass="37.5" diaginertia="0.4 0.5 0.7"/>
       </body>
-      <!-- movable mass m_r (battery): the body sits at the neutral position
-           r_rx0 = m_s |r_sx| / m_r (centre of gravity under the CB), here 48 * 0.0753 / 9 = 0.4016.
+      <!-- movable mass m_r (battery): the body sits at the neutral position r_rx0 (centre of
+           gravity under the CB), which glider-check prints.
            EDIT: pos x = r_rx0; the slide range = travel minus r_rx0 (may be asymmetric) -->
       <body name="movable_mass" pos="0.4016 0 0">
         <joint name="mass_slide" type="slide" axis="1 0 0" range="-0.05 0.05" damping="80000"/>

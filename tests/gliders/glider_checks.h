@@ -1,6 +1,6 @@
 // Helpers for the tests of the glider models: the model's own numbers as a reference::Params,
-// flights through schedule text, the spiral's turn rate, and the lag spectral radius of the
-// added-mass feedback with MuJoCo's full mass matrix.
+// flights through schedule text, the spiral's turn rate, and the added-mass residual the model
+// states (for the lag spectral radius of sim/added_mass_margin.h).
 #ifndef GLIDER_TESTS_GLIDERS_GLIDER_CHECKS_H_
 #define GLIDER_TESTS_GLIDERS_GLIDER_CHECKS_H_
 
@@ -113,10 +113,9 @@ struct SpiralMeasure {
   double radius() const { return horizontal_speed / std::fabs(turn_rate()); }
 };
 
-// spectral radius of the lagged added-mass feedback with MuJoCo's full mass matrix at the
-// current qpos (internal joints free): M^-1 S^T M_res S, S mapping qvel to the FRD twist at the
-// CB, M_res = M_A - the welded share (both from the model: the config and the added-mass body)
-inline double ModelLagRadius(const mjModel* m, mjData* d, const sim::GliderModel& g) {
+// the residual of M_A fed back (FRD, about the CB) as the model states it: M_A from the config
+// minus the welded share of the added-mass body, worked out apart from the plugin's own
+inline Eigen::Matrix<double, 6, 6> ModelResidual(const mjModel* m, const sim::GliderModel& g) {
   using Mat6 = Eigen::Matrix<double, 6, 6>;
   const reference::Params p = ParamsFromModel(m, g);
   Mat6 M_res = reference::added_mass(p);
@@ -129,7 +128,7 @@ inline double ModelLagRadius(const mjModel* m, mjData* d, const sim::GliderModel
       M_res(3 + i, 3 + i) -= J[i];
     }
   }
-  return FullLagRadius(m, d, g, M_res);
+  return M_res;
 }
 
 // wings-level glide with the pitch autopilot, then the water-relative velocity turned to 3 deg of

@@ -88,18 +88,7 @@ TEST_P(GliderModelTest, AddedMassFeedbackHasAMargin) {
   ASSERT_TRUE(plugin);
   const double locked = plugin->lag_spectral_radius();
   // internal joints free, over the whole mass travel and roll range
-  const int slide = m_->actuator_trnid[2 * g_.mass_x];
-  const int hinge = m_->actuator_trnid[2 * g_.mass_roll];
-  double worst = 0;
-  for (double sx : {0.0, 0.5, 1.0}) {
-    for (double sg : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-      d_->qpos[g_.mass_slide_qpos] =
-          m_->jnt_range[2 * slide] + sx * (m_->jnt_range[2 * slide + 1] - m_->jnt_range[2 * slide]);
-      d_->qpos[g_.mass_hinge_qpos] =
-          m_->jnt_range[2 * hinge] + sg * (m_->jnt_range[2 * hinge + 1] - m_->jnt_range[2 * hinge]);
-      worst = std::max(worst, ModelLagRadius(m_.get(), d_.get(), g_));
-    }
-  }
+  const double worst = sim::WorstLagRadius(m_.get(), d_.get(), g_, ModelResidual(m_.get(), g_));
   std::printf("%s: lag spectral radius %.4f (internal joints locked), %.4f (worst, joints free)\n",
               GetParam().name, locked, worst);
   EXPECT_LT(locked, 0.5);
