@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "glider_checks.h"
+#include "plugin/mujoco/hydro_plugin.h"
 #include "tests/test_util.h"
 
 namespace glider::testing {

@@ -40,11 +40,6 @@ inline double ConfigNumber(const mjModel* m, int instance, const char* key) {
   return v.size() == 1 ? v[0] : std::nan("");
 }
 
-// the body moved by the mass_x actuator's joint
-inline int MovableMassBody(const mjModel* m, const sim::GliderModel& g) {
-  return m->jnt_bodyid[m->actuator_trnid[2 * g.mass_x]];
-}
-
 // the model's own parameters in the reference model's form (sim/model_params.h; fails the
 // test if the model lacks them)
 inline reference::Params ParamsFromModel(const mjModel* m, const sim::GliderModel& g) {
