@@ -57,7 +57,9 @@ std::string CheckTable(const CheckReport& report) {
     out += "\nderived numbers (what the model should hold):\n";
     size_t w = 0;
     for (const DerivedNumber& n : report.derived) w = std::max(w, n.name.size());
-    for (const DerivedNumber& n : report.derived) out += "  " + Pad(n.name, w) + "  " + n.value + "\n";
+    for (const DerivedNumber& n : report.derived) {
+      out += "  " + Pad(n.name, w) + "  " + n.value + "\n";
+    }
   }
   size_t failed = 0;
   for (const CheckRow& r : report.rows) failed += !r.pass;

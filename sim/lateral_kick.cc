@@ -12,7 +12,9 @@ void KickLateral(const mjModel* m, mjData* d, const GliderModel& g, double beta,
   using RowMat3 = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
   const Eigen::Vector3d wind(m->opt.wind[0], m->opt.wind[1], m->opt.wind[2]);
   const Eigen::Matrix3d R = Eigen::Map<const RowMat3>(d->xmat + 9 * g.hull);
-  const Eigen::Vector3d v = R.transpose() * (Eigen::Map<const Eigen::Vector3d>(d->qvel + g.hull_dof) - wind);
+  const Eigen::Vector3d hull_v(d->qvel[g.hull_dof], d->qvel[g.hull_dof + 1],
+                               d->qvel[g.hull_dof + 2]);
+  const Eigen::Vector3d v = R.transpose() * (hull_v - wind);  // through the water, FLU
   const double V = v.norm(), a = std::atan2(-v.z(), v.x());
   // FRD [V ca cb, V sb, V sa cb] in FLU
   const Eigen::Vector3d flu(V * std::cos(a) * std::cos(beta), -V * std::sin(beta),
