@@ -2,11 +2,15 @@
 # it finds the plugin and data next to itself for any program linking it (sim/install_layout.h)
 add_library(glider_sim SHARED plugin_library.cc glider_model.cc pitch_controller.cc
   schedule.cc current_ramp.cc flight.cc flight_flags.cc mujoco_guard.cc output_file.cc
-  run_log.cc run.cc install_layout.cc)
+  run_log.cc run.cc install_layout.cc added_mass_margin.cc lateral_kick.cc)
 target_link_libraries(glider_sim PUBLIC glider_physics mujoco::mujoco ${CMAKE_DL_LIBS})
 set_target_properties(glider_sim PROPERTIES OUTPUT_NAME glidersim EXPORT_NAME sim)
 target_link_options(glider_sim PRIVATE "-Wl,--no-undefined")
 add_dependencies(glider_sim glider_plugin)  # found at run time in <prefix>/lib
+
+# the model builder's checks (glider-check and its test); they fly against reference/'s oracles
+add_library(glider_check STATIC model_params.cc model_check.cc check_table.cc)
+target_link_libraries(glider_check PUBLIC glider_sim glider_reference)
 
 # the C interface the Python package loads with ctypes
 add_library(glidersim_c SHARED c_api.cc)
