@@ -100,7 +100,9 @@ class Chromium:
             time.sleep(0.05)  # a frame or more apart, as a hand would be
 
     def screenshot(self):
-        return base64.b64decode(self.cdp("Page.captureScreenshot", format="png")["data"])
+        """The page as PNG bytes (encoded for speed: SwiftShader frames are slow enough)."""
+        return base64.b64decode(self.cdp("Page.captureScreenshot", format="png",
+                                         optimizeForSpeed=True)["data"])
 
     def close(self):
         try:

@@ -1,6 +1,7 @@
 """The glider in MuJoCo Studio: the web viewer in a real headless Chromium, the desktop viewer
 under Xvfb, and bad input. The flight Studio shows is checked against a headless
 glidersim.Flight with the same options: the same library, so the same numbers."""
+import io
 import math
 import os
 import re
@@ -11,7 +12,9 @@ import threading
 import time
 
 import mujoco
+import numpy as np
 import pytest
+from PIL import Image  # matplotlib's dependency
 
 import glidersim
 from glidersim import Flight
@@ -71,6 +74,58 @@ def parse_panel(text):
     return values
 
 
+def glider_view(png, panel_window):
+    """A page screenshot -> (pixels, in_view, hull): the RGB array, a mask of Studio's 3D view
+    (between its Options and Inspector columns, under the menu bar, above the status bar) less
+    our panel's window, and the view's pixels of the hull's yellow (rgba 0.95 0.78 0.1)."""
+    pixels = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float)
+    h, w, _ = pixels.shape
+    in_view = np.zeros((h, w), bool)
+    in_view[int(0.06 * h):int(0.88 * h), int(0.21 * w):int(0.79 * w)] = True
+    x0, y0, x1, y1 = (int(round(v)) for v in panel_window)
+    in_view[max(y0, 0):y1 + 1, max(x0, 0):x1 + 1] = False
+    r, g, b = pixels[..., 0], pixels[..., 1], pixels[..., 2]
+    hull = in_view & (r > 150) & (g > 100) & (b < 0.6 * g)
+    return pixels, in_view, hull
+
+
+def shows_glider_nose_on(png, panel_window):
+    """Whether the 3D view shows the hull as the flight holds it at heading 0: nose north, away
+    from Studio's camera (which looks north), so taller than wide on screen. The model's own
+    pose (nose east), which the page shows until its first state arrives, is wider than tall."""
+    pixels, in_view, hull = glider_view(png, panel_window)
+    if hull.sum() < 500 or pixels[in_view].std() < 10:
+        return False
+    rows, cols = np.nonzero(hull)
+    return rows.max() - rows.min() > 1.5 * (cols.max() - cols.min())
+
+
+def changed_pixels(png, other, panel_window):
+    """How many pixels of the 3D view differ clearly (by more than 40 of 255) in two shots."""
+    a, in_view, _ = glider_view(png, panel_window)
+    b, _, _ = glider_view(other, panel_window)
+    return int(((np.abs(a - b).max(axis=2) > 40) & in_view).sum())
+
+
+def screenshot_of_glider(browser, panel, tmp_path, name, unlike=None, timeout=30):
+    """The first screenshot whose 3D view shows the glider nose on and, given `unlike` (an
+    earlier one), differs from it in 1000 pixels or more: the page draws the state it last got,
+    seconds behind the flight under SwiftShader. Kept in tmp_path."""
+    shots = []
+
+    def shot():
+        shots.append(browser.screenshot())
+        window = panel.rects["window"]
+        return shows_glider_nose_on(shots[-1], window) and (
+            unlike is None or changed_pixels(shots[-1], unlike, window) >= 1000)
+    try:
+        wait_for(f"the glider in the 3D view ({name})", shot, timeout=timeout)
+    finally:
+        if shots:
+            (tmp_path / f"{name}.png").write_bytes(shots[-1])
+    return shots[-1]
+
+
 @pytest.fixture
 def web_studio(tmp_path, monkeypatch):
     """Studio's web viewer with our plugins, in this process, on a free loopback port."""
@@ -94,7 +149,7 @@ def web_studio(tmp_path, monkeypatch):
 
 
 @pytest.mark.skipif(not find_chromium(), reason="needs Debian's chromium (scripts/setup.sh)")
-def test_web_studio_flies_the_glider_in_a_real_browser(web_studio):
+def test_web_studio_flies_the_glider_in_a_real_browser(web_studio, tmp_path):
     url, flier, panel = web_studio
     browser = Chromium()
     try:
@@ -106,18 +161,25 @@ def test_web_studio_flies_the_glider_in_a_real_browser(web_studio):
         assert browser.evaluate("document.title") == "MuJoCo Web Viewer"
         assert not any("plugin is not registered" in c for c in browser.console)
         wait_for("the panel's controls", lambda: "set_current" in panel.rects)
+        # the 3D view draws the glider as flown (its state reaches the page), at the surface
+        level = screenshot_of_glider(browser, panel, tmp_path, "level")
 
-        # a control in the page sets the pace: the log slider's last quarter is 100-1000 x
+        # a control in the page sets the pace: 55 % along the log slider is about 40 x, not
+        # more: the dive (150-600 s) is to last longer than the page lags behind the flight
         assert flier.speed == 1
         t_slow = flier.snapshot.state["t"]
         assert t_slow < 60  # still level: the dive starts at 50 s and takes 100 s to set up
         x0, y0, x1, y1 = panel.rects["speed"]
-        browser.click(x0 + 0.75 * (x1 - x0), (y0 + y1) / 2)
-        wait_for("the new time factor", lambda: flier.speed > 20, timeout=20)
+        browser.click(x0 + 0.55 * (x1 - x0), (y0 + y1) / 2)
+        wait_for("the new time factor", lambda: 20 < flier.speed < 100, timeout=20)
 
         # the glider flies: time goes on and it dives
         wait_for("the dive", lambda: flier.snapshot.state["depth"] > 20, timeout=60)
         assert flier.snapshot.state["t"] > t_slow + 100
+        # the 3D view shows the glider too, changed (pitched down), metres deep and tens of
+        # metres on: the camera tracks the hull (Studio's fixed camera shows black water by now)
+        screenshot_of_glider(browser, panel, tmp_path, "deep", unlike=level, timeout=20)
+        assert flier.snapshot.state["depth"] > 20  # still in the dive: the shot is of it
 
         # the panel shows the flight's state: Copy puts its lines on the page's clipboard
         x0, y0, x1, y1 = panel.rects["copy"]

@@ -13,6 +13,7 @@ from mujoco.studio import viewer_protocol
 import glidersim
 from glidersim.flight import Flight, FlightError
 from glidersim.studio import py311_buffer, web_display
+from glidersim.studio.camera import TrackGlider
 from glidersim.studio.flight_plugin import GliderFlight, check_speed
 from glidersim.studio.panel import GliderPanel
 
@@ -99,9 +100,10 @@ def check(args):
 
 
 def make_plugins(args):
-    """Studio's own App and stepping, our flight and our panel (in Studio's plugins=[...])."""
+    """Studio's own App and stepping, our flight, our panel and the camera that tracks the
+    glider (in Studio's plugins=[...])."""
     flier = GliderFlight(speed=args.speed, duration=args.duration, **flight_options(args))
-    return [studio_app.App(), step_control.StepControl(), flier, GliderPanel()]
+    return [studio_app.App(), step_control.StepControl(), flier, GliderPanel(), TrackGlider()]
 
 
 def config(args):

@@ -70,10 +70,14 @@ class GliderPanel(plugin.ViewerPlugin):
 
     @messages.handler
     def _on_build_gui(self, event: messages.BuildGuiEvent) -> None:
-        imgui.SetNextWindowPos(imgui.Vec2(330, 60), int(imgui.Cond.FirstUseEver))
+        # at the 3D view's top left (right of Studio's Options column): the tracked glider is
+        # in the view's middle
+        imgui.SetNextWindowPos(imgui.Vec2(256, 32), int(imgui.Cond.FirstUseEver))
         imgui.SetNextWindowSize(imgui.Vec2(360, 0), int(imgui.Cond.FirstUseEver))
         expanded, _ = imgui.Begin(WINDOW)
         try:
+            pos, size = imgui.GetWindowPos(), imgui.GetWindowSize()
+            self.rects["window"] = (pos.x, pos.y, pos.x + size.x, pos.y + size.y)
             if expanded:
                 self._draw()
         finally:
