@@ -199,7 +199,8 @@ def test_reset_and_restart_fly_again_after_a_mujoco_error(tmp_path):
     assert failed["error"] == "shown" and failed["time"] < 33
     assert reset["error"] == "" and reset["time"] == 0
     assert flying["error"] == "" and flying["time"] == pytest.approx(5 * 100 * DT)
-    # a click on Restart closes the box and loads the chooser's model, which flies
+    # a click on Restart closes the box and loads the chooser's model, which flies: the chooser
+    # names the model it was opened with (listed under the file's name), so that one, anew
     cx, cy = restart[0] + restart[2] // 2, restart[1] + restart[3] // 2
     r = run_viewer(tmp_path, "--frames", "41", "--steps-per-frame", "100", "--map", "none",
                    script=[*dive_keys, f"34 click {cx} {cy}", "36 key SPACE",
@@ -207,7 +208,8 @@ def test_reset_and_restart_fly_again_after_a_mujoco_error(tmp_path):
     assert r.returncode == 0, r.stderr
     failed, restarted, flying = (read_layout(tmp_path, k) for k in (33, 35, 40))
     assert failed["error"] == "shown" and failed["model"] == scene
-    assert restarted["error"] == "" and restarted["model"] != scene
+    assert restarted["error"] == "" and restarted["model"] == scene
+    assert restarted["chosen"] == ["slocum_small_arena", "open water"]
     assert restarted["time"] == 0 and flying["time"] == pytest.approx(5 * 100 * DT)
 
 
