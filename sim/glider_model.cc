@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "plugin/mujoco/hydro_plugin.h"
 #include "plugin/physics/flow.h"
 #include "plugin/physics/frames.h"
 #include "sim/mujoco_guard.h"
@@ -81,8 +82,11 @@ std::optional<GliderModel> GliderModel::Find(const mjModel* m, std::string* erro
   }
   const char* crush = mj_getPluginConfig(m, g.instance, "crush_depth");
   if (crush && *crush) g.crush_depth = std::strtod(crush, nullptr);
-  for (int s = 0; s < m->nsensor; ++s) {
-    if (m->sensor_type[s] == mjSENS_PLUGIN && m->sensor_plugin[s] == g.instance) {
+  // the flow sensor by its size, not its place: the instance's one-value readout sensors may
+  // come before or after it
+  for (int s = 0; s < m->nsensor && g.sensor_adr < 0; ++s) {
+    if (m->sensor_type[s] == mjSENS_PLUGIN && m->sensor_plugin[s] == g.instance &&
+        m->sensor_dim[s] == mujoco::plugin::glider::kSensorCount) {
       g.sensor_adr = m->sensor_adr[s];
     }
   }

@@ -26,7 +26,7 @@ struct GliderModel {
   int hull = -1;          // hull body
   int hull_dof = -1;      // first dof of its free joint
   int cb_site = -1;       // CB site (-1: hull frame)
-  int sensor_adr = -1;    // address of the plugin sensor in sensordata (-1: none)
+  int sensor_adr = -1;    // address of the plugin's flow sensor in sensordata (-1: none)
   int bladder = -1;       // actuators, -1 when absent
   int mass_x = -1;
   int mass_roll = -1;

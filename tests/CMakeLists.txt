@@ -17,6 +17,7 @@ glider_test(physics_frames_test)
 glider_test(physics_forces_test)
 glider_test(physics_high_incidence_test)
 glider_test(plugin_config_test)
+glider_test(plugin_readouts_test)
 glider_test(slocum_model_test glider_reference)
 glider_test(paper_cycle_test glider_reference)
 

@@ -38,7 +38,8 @@ TEST_F(PluginTest, SlocumLoadsWithPluginSensorAndState) {
   ASSERT_TRUE(m);
   EXPECT_EQ(m->nplugin, 1);
   EXPECT_EQ(m->npluginstate, mujoco::plugin::glider::HydroPlugin::kStateSize);
-  EXPECT_EQ(m->nsensordata, mujoco::plugin::glider::kSensorCount);
+  // the flow sensor and its eight one-value readouts (plugin/README.md, "Sensors")
+  EXPECT_EQ(m->nsensordata, mujoco::plugin::glider::kSensorCount + 8);
   std::string error;
   const auto g = sim::GliderModel::Find(m.get(), &error);
   ASSERT_TRUE(g) << error;

@@ -115,7 +115,21 @@
   </actuator>
 
   <sensor>
-    <plugin name="flow" instance="seaglider_hydro"/>
+    <!-- speed through water (m/s), alpha (rad), beta (rad), net buoyancy m_b (kg), depth (m),
+         submerged share, water density (kg/m^3); the cutoff only scales MuJoCo's sensor bar plot
+         and clamps nothing: no value reaches it (depth stays above the crush depth, density
+         below 1100) -->
+    <plugin name="flow" instance="seaglider_hydro" cutoff="2000"/>
+    <!-- one readout each (plugin/README.md, "Sensors"), so the bar plot shows each on its own
+         gauge: the cutoff is a range the readout never reaches, so it never clamps -->
+    <plugin name="glider_depth" instance="seaglider_hydro" cutoff="1500"/>  <!-- m; crush depth -->
+    <plugin name="glider_speed" instance="seaglider_hydro" cutoff="3"/>  <!-- m/s -->
+    <plugin name="glider_mb" instance="seaglider_hydro" cutoff="1.0"/>  <!-- kg; 0.44 at the surface, 0.78 at crush depth -->
+    <plugin name="glider_pitch" instance="seaglider_hydro" cutoff="1.5708"/>  <!-- rad, +-pi/2 -->
+    <plugin name="glider_roll" instance="seaglider_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_heading" instance="seaglider_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_alpha" instance="seaglider_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_beta" instance="seaglider_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
   </sensor>
 
   <keyframe>

@@ -136,8 +136,20 @@
 
   <sensor>
     <!-- speed through water (m/s), alpha (rad), beta (rad), net buoyancy m_b (kg), depth (m),
-         submerged share, water density (kg/m^3) -->
-    <plugin name="flow" instance="slocum_hydro"/>
+         submerged share, water density (kg/m^3); the cutoff only scales MuJoCo's sensor bar plot
+         and clamps nothing: no value reaches it (depth stays above the crush depth, density
+         below 1100) -->
+    <plugin name="flow" instance="slocum_hydro" cutoff="2000"/>
+    <!-- one readout each (plugin/README.md, "Sensors"), so the bar plot shows each on its own
+         gauge: the cutoff is a range the readout never reaches, so it never clamps -->
+    <plugin name="glider_depth" instance="slocum_hydro" cutoff="300"/>  <!-- m; crush depth -->
+    <plugin name="glider_speed" instance="slocum_hydro" cutoff="3"/>  <!-- m/s -->
+    <plugin name="glider_mb" instance="slocum_hydro" cutoff="0.4"/>  <!-- kg; the bladder's +-0.27 L give |m_b| <= 0.27 kg -->
+    <plugin name="glider_pitch" instance="slocum_hydro" cutoff="1.5708"/>  <!-- rad, +-pi/2 -->
+    <plugin name="glider_roll" instance="slocum_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_heading" instance="slocum_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_alpha" instance="slocum_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_beta" instance="slocum_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
   </sensor>
 
   <keyframe>

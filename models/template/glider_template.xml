@@ -162,8 +162,21 @@
   </actuator>
 
   <sensor>
-    <!-- EDIT: the instance name. Speed through water, alpha, beta, m_b, depth, ... (plugin README) -->
-    <plugin name="flow" instance="template_hydro"/>
+    <!-- EDIT: the instance name. speed through water (m/s), alpha (rad), beta (rad), net buoyancy m_b (kg), depth (m),
+         submerged share, water density (kg/m^3); the cutoff only scales MuJoCo's sensor bar plot
+         and clamps nothing: no value reaches it (depth stays above the crush depth, density
+         below 1100) -->
+    <plugin name="flow" instance="template_hydro" cutoff="12000"/>
+    <!-- one readout each (plugin/README.md, "Sensors"), so the bar plot shows each on its own
+         gauge: the cutoff is a range the readout never reaches, so it never clamps -->
+    <plugin name="glider_depth" instance="template_hydro" cutoff="11000"/>  <!-- m; EDIT: your crush_depth (here the plugin's default, the deepest ocean) -->
+    <plugin name="glider_speed" instance="template_hydro" cutoff="3"/>  <!-- m/s -->
+    <plugin name="glider_mb" instance="template_hydro" cutoff="0.4"/>  <!-- kg; EDIT: a bit above the bladder's range times the density (here +-0.27 L: 0.27 kg) -->
+    <plugin name="glider_pitch" instance="template_hydro" cutoff="1.5708"/>  <!-- rad, +-pi/2 -->
+    <plugin name="glider_roll" instance="template_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_heading" instance="template_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_alpha" instance="template_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
+    <plugin name="glider_beta" instance="template_hydro" cutoff="3.1416"/>  <!-- rad, +-pi -->
   </sensor>
 
   <keyframe>

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <vector>
 
+#include "plugin/physics/frames.h"
 #include "plugin/physics/hydrostatics.h"
 #include "plugin/physics/rudder.h"
 
@@ -27,6 +29,23 @@ Mat3 MatFromQuat(const mjtNum* quat) {
   mju_quat2Mat(m9, quat);
   return MatFrom(m9);
 }
+
+}  // namespace
+
+int ReadoutOfSensorName(const char* name) {
+  if (!name || !*name) return kFlowSensor;
+  const char* tail = std::strrchr(name, '_');
+  tail = tail ? tail + 1 : name;
+  if (std::strcmp(tail, "flow") == 0) return kFlowSensor;
+  for (int r = 0; r < kReadoutCount; ++r) {
+    if (std::strcmp(tail, kReadoutNames[r]) == 0) return r;
+  }
+  return kUnknownSensor;
+}
+
+int ReadoutSize(int readout) { return readout == kFlowSensor ? kSensorCount : 1; }
+
+namespace {
 
 bool IsDescendant(const mjModel* m, int body, int ancestor) {
   for (int b = body; b > 0; b = m->body_parentid[b]) {
@@ -144,9 +163,18 @@ std::unique_ptr<HydroPlugin> HydroPlugin::Create(const mjModel* m, int instance,
   }
 
   for (int s = 0; s < m->nsensor; ++s) {
-    if (m->sensor_type[s] == mjSENS_PLUGIN && m->sensor_plugin[s] == instance) {
-      p->sensor_adr_ = m->sensor_adr[s];
+    if (m->sensor_type[s] != mjSENS_PLUGIN || m->sensor_plugin[s] != instance) continue;
+    const char* name = mj_id2name(m, mjOBJ_SENSOR, s);
+    const int readout = ReadoutOfSensorName(name);
+    if (readout == kUnknownSensor) {
+      std::string known;
+      for (const char* r : kReadoutNames) known += std::string(known.empty() ? "" : ", ") + r;
+      *error = std::string("glider.hydro: plugin sensor '") + name +
+               "' names no readout: its name must be 'flow' or end in '_flow' or '_' and one of " +
+               known + " (plugin/README.md, \"Sensors\")";
+      return nullptr;
     }
+    p->sensors_.push_back({m->sensor_adr[s], readout});
   }
 
   // rigid 6x6 mass MuJoCo sees for the hull subtree (internal joints at qpos0), FRD about the CB
@@ -361,19 +389,32 @@ void HydroPlugin::ComputePassive(const mjModel* m, mjData* d, int instance) {
 }
 
 void HydroPlugin::ComputeSensor(const mjModel* m, mjData* d) const {
-  if (sensor_adr_ < 0) return;
+  if (sensors_.empty()) return;
+  // every readout from one computation: the flow sensor and the one-value sensors agree exactly
   const Kinematics k = ReadKinematics(m, d, nullptr);
   const Hydrostatics h = ReadHydrostatics(m, d, k);
   const ::glider::physics::FlowAngles flow =
       ::glider::physics::FlowAnglesOf(k.motion.V - k.motion.v_c);
-  mjtNum* out = d->sensordata + sensor_adr_;
-  out[kSensorSpeed] = flow.speed;
-  out[kSensorAlpha] = flow.alpha;
-  out[kSensorBeta] = flow.beta;
-  out[kSensorNetBuoyancy] = ::glider::physics::NetBuoyancy(vehicle_mass_, h.density, h.volume);
-  out[kSensorDepth] = h.depth;
-  out[kSensorImmersion] = h.immersion.fraction;
-  out[kSensorDensity] = h.density;
+  const Vec3 euler = ::glider::physics::EulerFromRotationEB(
+      ::glider::physics::RotationEBFromWorld(k.R_WS));
+  mjtNum value[kReadoutCount];
+  value[kSensorSpeed] = flow.speed;
+  value[kSensorAlpha] = flow.alpha;
+  value[kSensorBeta] = flow.beta;
+  value[kSensorNetBuoyancy] = ::glider::physics::NetBuoyancy(vehicle_mass_, h.density, h.volume);
+  value[kSensorDepth] = h.depth;
+  value[kSensorImmersion] = h.immersion.fraction;
+  value[kSensorDensity] = h.density;
+  value[kReadoutPitch] = euler.y();
+  value[kReadoutRoll] = euler.x();
+  value[kReadoutHeading] = euler.z();
+  for (const Sensor& s : sensors_) {
+    if (s.readout == kFlowSensor) {
+      for (int i = 0; i < kSensorCount; ++i) d->sensordata[s.adr + i] = value[i];
+    } else {
+      d->sensordata[s.adr] = value[s.readout];
+    }
+  }
 }
 
 void HydroPlugin::Advance(const mjModel* m, mjData* d, int instance) const {

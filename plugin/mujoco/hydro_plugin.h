@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -14,7 +15,7 @@
 
 namespace mujoco::plugin::glider {
 
-// sensor layout of the plugin's sensor (one per instance)
+// layout of the `flow` sensor, all seven readouts in one (the old models' only sensor)
 enum SensorIndex {
   kSensorSpeed = 0,     // speed through water |V_r|, m/s
   kSensorAlpha,         // angle of attack, rad
@@ -25,6 +26,26 @@ enum SensorIndex {
   kSensorDensity,       // water density at the CB, kg/m^3
   kSensorCount
 };
+
+// what a one-value readout sensor reports: the flow sensor's entries, then the attitude
+// (MuJoCo's units: radians)
+enum Readout {
+  kReadoutPitch = kSensorCount,  // elevation of the nose, + up, rad
+  kReadoutRoll,                  // + starboard down, rad
+  kReadoutHeading,               // yaw psi, clockwise from north, (-pi, pi], rad
+  kReadoutCount
+};
+
+// the readout a plugin sensor of glider.hydro reports, chosen by its name: the part after the
+// last '_' (or the whole name) is one of kReadoutNames ("slocum_depth": kSensorDepth); an unnamed
+// sensor and a name ending in "flow" give kFlowSensor, any other name kUnknownSensor
+inline constexpr int kFlowSensor = -1;
+inline constexpr int kUnknownSensor = -2;
+inline constexpr const char* kReadoutNames[kReadoutCount] = {
+    "speed", "alpha", "beta", "mb", "depth", "submerged", "density", "pitch", "roll", "heading"};
+int ReadoutOfSensorName(const char* name);
+// sensordata size of the sensor with that readout (kSensorCount for flow, else 1)
+int ReadoutSize(int readout);
 
 class HydroPlugin {
  public:
@@ -47,7 +68,7 @@ class HydroPlugin {
   void Reset(mjtNum* plugin_state) const;
   // adds the hull wrench and buoyancy into d->qfrc_passive
   void ComputePassive(const mjModel* m, mjData* d, int instance);
-  // writes the pilot's readouts (see SensorIndex) into d->sensordata
+  // writes the pilot's readouts into this instance's sensors (flow: see SensorIndex)
   void ComputeSensor(const mjModel* m, mjData* d) const;
   // after integration: stores this step's realized acceleration for the next step's feedback
   void Advance(const mjModel* m, mjData* d, int instance) const;
@@ -92,7 +113,11 @@ class HydroPlugin {
   ::glider::physics::Mat3 R_BS_ = ::glider::physics::Mat3::Identity();  // site axes in body
   ::glider::physics::Vec3 p_BS_ = ::glider::physics::Vec3::Zero();      // site origin in body
   int bladder_act_ = -1;   // address of the bladder activation in d->act, -1: none
-  int sensor_adr_ = -1;    // address of this instance's sensor in d->sensordata, -1: none
+  struct Sensor {
+    int adr;      // in d->sensordata
+    int readout;  // kFlowSensor or a Readout
+  };
+  std::vector<Sensor> sensors_;  // this instance's plugin sensors
   int rudder_qpos_ = -1;   // qpos address of the rudder hinge, -1: none
   double vehicle_mass_ = 0;  // weight-bearing mass of the hull subtree, kg
   bool surface_ = false;     // the world has a sea surface (and the hull a shape to cut)

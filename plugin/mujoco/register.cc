@@ -63,7 +63,11 @@ void HydroPlugin::RegisterPlugin() {
   plugin.nattribute = static_cast<int>(attributes.size());
   plugin.attributes = attributes.data();
   plugin.nstate = +[](const mjModel*, int) { return static_cast<int>(HydroPlugin::kStateSize); };
-  plugin.nsensordata = +[](const mjModel*, int, int) { return static_cast<int>(kSensorCount); };
+  // the size follows the sensor's name (the flow sensor or one readout); an unknown name is
+  // refused by init, with the name in the load error
+  plugin.nsensordata = +[](const mjModel* m, int, int sensor_id) {
+    return ReadoutSize(ReadoutOfSensorName(mj_id2name(m, mjOBJ_SENSOR, sensor_id)));
+  };
   plugin.init = +[](const mjModel* m, mjData* d, int instance) {
     if (InitInstance(m, d, instance)) return 0;
     // raised as an error so the model's loader reports the key (MuJoCo's compiler turns it into

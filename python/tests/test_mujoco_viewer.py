@@ -87,9 +87,9 @@ def test_readouts_are_the_sim_librarys_state_during_a_dive():
 
 
 def test_each_readout_reads_on_its_own_scale_during_a_dive():
-    """The bar plot of MuJoCo's viewers divides the whole flow sensor by one number, so density
-    (~1000) flattens alpha (~0.02 rad); the overlay prints each readout in its own unit, and
-    every one of them shows digits that move in a dive."""
+    """The overlay prints each readout in its own unit (the bar plot shows the one-value
+    sensors on their gauges, but alpha ~0.02 rad of a pi gauge stays a sliver there), and every
+    one of them shows digits that move in a dive."""
     model, data, _ = _dive(200)
     readouts = PilotReadouts(model)
     labels, values = readouts.text(data)
@@ -103,6 +103,36 @@ def test_each_readout_reads_on_its_own_scale_during_a_dive():
         assert float(number) == pytest.approx(value, abs=0.51 * 10 ** -digits), label
         if label not in ("roll", "beta", "mass roll"):  # a straight dive: these stay ~0
             assert abs(float(number)) > 0, label
+
+
+def _bars(model, data):
+    """{sensor name: its values as MuJoCo's sensor figure draws them}: divided by the sensor's
+    cutoff (1 when it has none), as simulate's UpdateSensor and the Python viewer do."""
+    bars = {}
+    for s in range(model.nsensor):
+        cutoff = model.sensor_cutoff[s] if model.sensor_cutoff[s] > 0 else 1.0
+        adr, dim = model.sensor_adr[s], model.sensor_dim[s]
+        bars[model.sensor(s).name] = data.sensordata[adr:adr + dim] / cutoff
+    return bars
+
+
+def test_sensor_bar_plot_shows_each_readout_during_a_dive():
+    """Each readout has its own one-value sensor whose cutoff is its gauge, and the flow sensor's
+    cutoff is above its density: no bar passes the axis, and depth, speed, pitch and m_b are
+    each visible beside the largest bar."""
+    model, data, flight = _dive(200)
+    for until in (200, 225, 250):  # the dive's hold at -35 deg
+        while data.time < until:
+            flight.step()
+        bars = _bars(model, data)
+        largest = max(np.max(np.abs(b)) for b in bars.values())
+        assert largest <= 1
+        for name in ("glider_depth", "glider_speed", "glider_pitch", "glider_mb"):
+            assert bars[name].shape == (1,)
+            assert abs(bars[name][0]) > 0.05 * largest, (name, data.time, bars)
+        # without the readouts and the cutoff, density (~1000) would flatten the flow's speed
+        flow = data.sensordata[model.sensor("flow").adr[0]:][:7]
+        assert abs(flow[0]) < 0.05 * np.max(np.abs(flow))
 
 
 def test_readouts_refuse_a_model_without_a_glider():
