@@ -3,8 +3,10 @@
 Depth, speed, alpha, beta and net buoyancy come from the glider.hydro plugin's `flow` sensor
 (relative to the water); attitude from the hull's orientation, with the sim library's
 conventions (pitch: elevation of the nose, + up; roll: + starboard down; heading: compass, from
-north clockwise); bladder and battery from their actuator and joints. One value per line, so no
-readout's scale hides another's (as one bar plot of them all does: density ~1025 beside 0.02 rad).
+north clockwise); bladder and battery from their actuator and joints. One value per line, each
+in its own unit and exact (MuJoCo's sensor bar plot shows the one-value readout sensors of the
+shipped models on their gauges, where small angles stay slivers). Models without those readout
+sensors read the same: everything here comes from the flow sensor and the state.
 """
 import math
 
@@ -40,10 +42,12 @@ class PilotReadouts:
             raise ValueError("no glider: no free body carries a plugin instance")
         self.hull, instance = hull
         self.flow = None
+        # the flow sensor by its size, as the sim library finds it (one-value readouts beside it)
         for s in range(model.nsensor):
             if (model.sensor_type[s] == mujoco.mjtSensor.mjSENS_PLUGIN
                     and model.sensor_plugin[s] == instance and model.sensor_dim[s] == 7):
                 self.flow = model.sensor_adr[s]
+                break
         def actuator(name):
             return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name)
         self.bladder = actuator("bladder")

@@ -23,10 +23,12 @@ def test_viewer_opens_and_steps_with_plugin():
     r = launcher(SLOCUM, "--steps", "300")
     assert r.returncode == 0, r.stderr
     assert "t = 3.000 s, viewer running: True" in r.stdout
-    # the flow sensor exists and reads the plugin's values: fully submerged, density 1000
+    # the flow sensor exists and reads the plugin's values: fully submerged, density 1000; the
+    # model's one-value readouts follow it (depth, speed, m_b first) and repeat its values
     sensors = [float(x) for x in r.stdout.split("sensors:")[1].split()]
-    assert len(sensors) == 7
+    assert len(sensors) == 7 + 8
     assert sensors[5] == 1 and sensors[6] == 1000
+    assert sensors[7:10] == [sensors[4], sensors[0], sensors[3]]
 
 
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display (run under xvfb-run)")
