@@ -119,9 +119,15 @@ TEST_F(BrokenGlider, MassOffItsNeutralPlaceFailsTheStaticPitch) {
       CheckTemplateWith("<body name=\"movable_mass\" pos=\"0.4016 0 0\">",
                         "<body name=\"movable_mass\" pos=\"0.4316 0 0\">");
   for (const sim::CheckRow& row : r.rows) {
-    if (row.name.find("static pitch") != std::string::npos) EXPECT_FALSE(row.pass) << row.measured;
-    if (row.name.find("static roll") != std::string::npos) EXPECT_TRUE(row.pass) << row.measured;
-    if (row.check == 3) EXPECT_TRUE(row.pass) << row.name;
+    if (row.name.find("static pitch") != std::string::npos) {
+      EXPECT_FALSE(row.pass) << row.measured;
+    }
+    if (row.name.find("static roll") != std::string::npos) {
+      EXPECT_TRUE(row.pass) << row.measured;
+    }
+    if (row.check == 3) {
+      EXPECT_TRUE(row.pass) << row.name;
+    }
   }
   const std::string neutral = Derived(r, "neutral mass position");
   EXPECT_EQ(neutral.find("0.40160 m"), 0u) << neutral;
