@@ -10,12 +10,32 @@
 namespace glider::bench {
 namespace {
 
+// drops every plugin sensor of the hull's instance (the flow sensor and the readouts)
+std::string WithoutPluginSensors(std::string xml) {
+  const std::string open = "<plugin name=\"", instance = "instance=\"slocum_hydro\"";
+  int dropped = 0;
+  for (size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at)) {
+    const size_t end = xml.find("/>", at);
+    if (end == std::string::npos) break;
+    if (xml.substr(at, end - at).find(instance) != std::string::npos) {
+      xml.erase(at, end + 2 - at);  // the next element starts where this one was
+      ++dropped;
+    } else {
+      at = end;
+    }
+  }
+  if (dropped == 0) {
+    std::fprintf(stderr, "bench: no plugin sensor of slocum_hydro in the Slocum model\n");
+    std::exit(2);
+  }
+  return xml;
+}
+
 std::string WithoutPlugin(std::string xml) {
   const size_t a = xml.find("<extension>"), b = xml.find("</extension>");
   xml.erase(a, b + std::string("</extension>").size() - a);
   xml = Replace(xml, "<plugin instance=\"slocum_hydro\"/>", "");
-  xml = Replace(xml, "<plugin name=\"flow\" instance=\"slocum_hydro\"/>", "");
-  return xml;
+  return WithoutPluginSensors(xml);
 }
 
 }  // namespace
@@ -70,7 +90,7 @@ sim::ModelPtr LoadRepoModel(const std::string& relative) {
 sim::ModelPtr LoadSlocumVariant(Water water) {
   std::string xml = SlocumXml();
   if (water == Water::kPluginNoSensor) {
-    xml = Replace(xml, "<plugin name=\"flow\" instance=\"slocum_hydro\"/>", "");
+    xml = WithoutPluginSensors(xml);
   } else if (water != Water::kPlugin) {
     xml = WithoutPlugin(xml);
   }
