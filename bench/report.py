@@ -232,7 +232,7 @@ def main(step_json, mission_json, rollout_json, out_md, io_json=None, viewer_jso
     lines = [
         "# Benchmarks", "",
         f"Machine: {machine()}.", "",
-        "Reproduce with `bash scripts/run-benchmarks.sh` (about five minutes). Timings are medians",
+        "Reproduce with `bash scripts/run-benchmarks.sh` (about 25 minutes, 18 of them the 30-day soaks). Timings are medians",
         "of five repetitions; the machine is a shared 2-core VM, so expect a few percent of noise.", "",
         "## Cost of one step (the paper's Slocum, gliding)", "",
         "| what | time per step | relative to the bare model |", "|---|---:|---:|",

@@ -19,7 +19,7 @@ echo "benchmarks: the Falcon driver's I/O loop (emulated Falcon), the viewer's f
 build/bin/glider-io-bench 5 > out/bench/io.json
 xvfb-run -a -s "-screen 0 1280x1024x24" .venv/bin/python bench/viewer_bench.py 120 \
   > out/bench/viewer.json
-echo "benchmarks: soak, ${days}-day missions in every scene (about 10 minutes)" >&2
+echo "benchmarks: soak, ${days}-day missions in every scene (about 18 minutes)" >&2
 build/bin/glider-soak-bench "$days" > out/bench/soak.json
 echo "benchmarks: the drift of an open-loop yo timetable" >&2
 build/bin/glider-drift-bench 20 > out/bench/drift.json
