@@ -12,18 +12,10 @@ import math
 
 import mujoco
 
+from glidersim.hull import hull_body
+
 # flow sensor layout (plugin/README.md, "Sensor")
 _SPEED, _ALPHA, _BETA, _NET_BUOYANCY, _DEPTH, _IMMERSION, _DENSITY = range(7)
-
-
-def _hull(model):
-    """(body id, plugin instance) of the free body that carries a plugin instance, or None."""
-    for body in range(model.nbody):
-        if model.body_plugin[body] >= 0 and model.body_jntnum[body] > 0:
-            joint = model.body_jntadr[body]
-            if model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_FREE:
-                return body, model.body_plugin[body]
-    return None
 
 
 def _actuated_joint_qpos(model, actuator):
@@ -37,7 +29,7 @@ class PilotReadouts:
 
     def __init__(self, model):
         self.model = model
-        hull = _hull(model)
+        hull = hull_body(model)
         if hull is None:
             raise ValueError("no glider: no free body carries a plugin instance")
         self.hull, instance = hull

@@ -20,19 +20,8 @@ import mujoco
 import mujoco.viewer
 
 from glidersim import load_model
+from glidersim.hull import hull_velocity_address
 from glidersim.pilot_readouts import PilotReadouts
-
-
-def hull_velocity_address(model):
-    """qvel address of the linear velocity of the body that carries a plugin instance on a free
-    joint (the glider.hydro hull), or None when the model has no such body."""
-    for body in range(model.nbody):
-        if model.body_plugin[body] < 0 or model.body_jntnum[body] == 0:
-            continue
-        joint = model.body_jntadr[body]
-        if model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_FREE:
-            return model.jnt_dofadr[joint]
-    return None
 
 
 def initial_data(model, start_at_rest=False):

@@ -5,13 +5,15 @@ import mujoco
 from mujoco.studio import messages, plugin, ux
 from mujoco.studio.app import plugins as app_plugins
 
+from glidersim.hull import hull_body
+
 
 def glider_body(model):
     """The body our engine plugin acts on (the hull), else the first free-jointed one, else
     None."""
-    for b in range(1, model.nbody):
-        if model.body_plugin[b] >= 0:
-            return b
+    hull = hull_body(model)
+    if hull is not None:
+        return hull[0]
     for j in range(model.njnt):
         if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
             return int(model.jnt_bodyid[j])
