@@ -7,7 +7,8 @@ add_library(glider_sim SHARED plugin_library.cc glider_model.cc model_edits.cc p
   mission/mission.cc mission/navigation.cc mission/energy.cc mission/behaviors.cc
   mission/altimeter.cc mission/flight_model.cc mission/heading_servo.cc mission/mission_flight.cc
   mission/toml_lite.cc mission/mission_file.cc mission/mission_run.cc mission/slocum_mission.cc
-  mission/slocum_syntax.cc mission/slocum_args.cc mission/slocum_behaviors.cc)
+  mission/slocum_syntax.cc mission/slocum_args.cc mission/slocum_behaviors.cc
+  mission/mission_writer.cc)
 target_link_libraries(glider_sim PUBLIC glider_physics mujoco::mujoco ${CMAKE_DL_LIBS}
   PRIVATE glider_reference glider_ocean)
 set_target_properties(glider_sim PROPERTIES OUTPUT_NAME glidersim EXPORT_NAME sim)

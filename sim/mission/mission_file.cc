@@ -190,6 +190,13 @@ bool ReadYo(Keys& k, const std::string& type, YoArgs* y) {
     k.Number("dive_timeout_s", &y->dive_timeout_s, -1, kBig);
     k.Number("climb_timeout_s", &y->climb_timeout_s, -1, kBig);
     k.Integer("half_cycles", &y->half_cycles, -1, 1e8);
+    std::string first = "dive";
+    k.String("first_leg", &first);
+    if (k.ok() && first != "dive" && first != "climb") {
+      return k.Fail("first_leg", k.LineOf("first_leg"),
+                    "'" + first + "': expected \"dive\" or \"climb\"");
+    }
+    y->first = first == "dive" ? Leg::kDive : Leg::kClimb;
     if (k.ok() && y->half_cycles == 0) {
       return k.Fail("half_cycles", k.LineOf("half_cycles"), "0 legs: give -1 (for ever) or more");
     }
