@@ -20,7 +20,8 @@ int KeyCode(const std::string& name) {
       {"SPACE", GLFW_KEY_SPACE}, {"ENTER", GLFW_KEY_ENTER}, {"ESCAPE", GLFW_KEY_ESCAPE},
       {"TAB", GLFW_KEY_TAB}, {"COMMA", GLFW_KEY_COMMA}, {"PERIOD", GLFW_KEY_PERIOD},
       {"EQUAL", GLFW_KEY_EQUAL}, {"MINUS", GLFW_KEY_MINUS}, {"HOME", GLFW_KEY_HOME},
-      {"END", GLFW_KEY_END}, {"BACKSPACE", GLFW_KEY_BACKSPACE}};
+      {"END", GLFW_KEY_END}, {"BACKSPACE", GLFW_KEY_BACKSPACE}, {"DELETE", GLFW_KEY_DELETE},
+      {"LEFT_BRACKET", GLFW_KEY_LEFT_BRACKET}, {"RIGHT_BRACKET", GLFW_KEY_RIGHT_BRACKET}};
   if (name.size() == 1 && std::isalnum(static_cast<unsigned char>(name[0]))) {
     return std::toupper(static_cast<unsigned char>(name[0]));  // GLFW letters and digits are ASCII
   }

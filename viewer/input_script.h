@@ -4,7 +4,7 @@
 // One event per line, `#` starts a comment:
 //   FRAME key NAME            press and release a key: a letter, a digit, or one of UP DOWN LEFT
 //                             RIGHT PAGE_UP PAGE_DOWN SPACE ENTER ESCAPE TAB COMMA PERIOD EQUAL
-//                             MINUS HOME END F1..F12
+//                             MINUS HOME END BACKSPACE DELETE LEFT_BRACKET RIGHT_BRACKET F1..F12
 //   FRAME click X Y           left click at window pixel (X, Y), origin top left
 //   FRAME drag X1 Y1 X2 Y2    press at (X1, Y1), move to (X2, Y2), release there (sliders, the
 //                             model chooser's lists)
