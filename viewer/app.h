@@ -17,6 +17,7 @@
 #include "viewer/geo_map.h"
 #include "viewer/input_script.h"
 #include "viewer/map_inset.h"
+#include "viewer/mission_plan.h"
 #include "viewer/mission_view.h"
 #include "viewer/model_catalog.h"
 #include "viewer/options.h"
@@ -42,6 +43,10 @@ struct App {
   std::optional<sim::mission::Mission> mission;  // --mission, its origin agreed with the map's
   std::vector<WaypointMark> waypoints;           // its waypoints in the local frame
   bool mission_was_over = false;                 // the frame loop paused at its end
+  MissionPlan plan;                // the automatic mode's: from --mission, or empty at the origin
+  int plan_selected = -1;          // the waypoint clicked last (Delete, [ and ] act on it)
+  bool plan_dragging = false;      // it follows the pointer while the button is down
+  bool plan_fit = false;           // the top view zooms to the plan after this frame
   GeoOrigin origin{0, 0};
   bool have_origin = false;
   MapPlacement placement;
@@ -76,6 +81,7 @@ std::string DeviceStatus();
 void BuildUi();
 void MakeRendering();   // scene, GL context, inset and panel for the session's model
 void Restart();         // a new session from the model chooser (the old one stays on failure)
+void InstallSession(std::unique_ptr<Session> next);  // flies `next` from now on (Restart, Fly)
 // a mission's control: the pilot (manual) or the flight software; the panel follows
 void SetManual(bool manual);
 
@@ -87,6 +93,23 @@ void HandleMove(double x, double y);
 void HandleScroll(double x, double y, double dy);
 void InstallCallbacks(GLFWwindow* window);
 void RunScriptEvent(const ScriptEvent& e, int height);
+
+// -- app_plan.cc: the automatic mode (on the top view's map, with the Plan panel)
+void InitPlan();          // the plan of --mission, else an empty one about the origin
+// a press, move or release of the left button over the views: true if the plan took it
+bool PlanPress(double x, double y);
+bool PlanMove(double x, double y);
+bool PlanRelease();
+bool PlanKey(int key);    // Delete/Backspace removes the selected waypoint, [ and ] reorder it
+void PlanModeChanged();   // the Plan panel's click mode: the map in the top view, fitted
+void FlyPlan();           // the plan flown as a mission (in the glider's sea-surface scene)
+void SavePlan();          // to --plan FILE, in the project's mission format
+void LoadPlan();          // from --plan FILE (.toml or .mi)
+void FitPlanIfDue();      // after a frame: the top view zoomed to the plan, if asked
+// the route, waypoints, believed track, fixes and currents, `px` metres to a pixel
+void AddPlanGeoms(View view, double px, mjvScene* scn);
+void DrawPlanLabels(View view, const mjrRect& rect);         // waypoint numbers, the start
+std::string PlanJson(int h);  // the plan and the top view's scale, for the layout JSON
 
 // -- app_draw.cc
 void DrawViews(const mjrRect& area);

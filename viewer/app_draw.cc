@@ -3,6 +3,7 @@
 #include "viewer/app.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -12,12 +13,15 @@
 
 namespace glider::viewer {
 
-// the flown track, newest first so that a full scene drops the oldest part
+// the flown track, newest first so that a full scene drops the oldest part; a long one thinned
+// evenly to at most 1500 pieces
 static void AddTrack(double width, mjvScene* scn) {
   const float rgba[4] = {1.0f, 0.3f, 0.2f, 1};
-  const auto& track = app->session->history().samples();
-  for (size_t i = track.size(); i-- > 1 && scn->ngeom < scn->maxgeom;) {
-    const auto& a = track[i - 1];
+  const auto& track = app->session->track();
+  const size_t stride = std::max<size_t>(1, (track.size() + 1499) / 1500);
+  for (size_t i = track.size() - 1; i >= stride && i < track.size() && scn->ngeom < scn->maxgeom;
+       i -= stride) {
+    const auto& a = track[i - stride];
     const auto& b = track[i];
     const mjtNum from[3] = {a.east, a.north, -a.depth}, to[3] = {b.east, b.north, -b.depth};
     mjvGeom* geom = scn->geoms + scn->ngeom++;
@@ -80,11 +84,18 @@ void DrawViews(const mjrRect& area) {
     // software rendering
     app->scn.flags[mjRND_SHADOW] = app->scn.flags[mjRND_REFLECTION] = view == View::kIsometric;
     AddMissionMarks(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
+    // pixel-sized marks in the plan and side views, from the camera of the last frame
+    const double last_px = MetresPerPixel(app->view_camera[v], cam.distance, rect.height);
+    AddPlanGeoms(view, view == View::kIsometric ? 0.03
+                       : last_px > 0 && std::isfinite(last_px) ? last_px
+                                                               : 0.003 * cam.distance,
+                 &app->scn);
     AddTrack(view == View::kIsometric ? 0.01 : 0.004 * cam.distance, &app->scn);
     s.marks().Draw(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
     mjr_render(rect, &app->scn, &app->con);
     app->view_camera[v] = app->scn.camera[0];
     app->view_rect[v] = rect;
+    DrawPlanLabels(view, rect);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, ViewName(view), nullptr, &app->con);
     DrawScaleBar(rect, MetresPerPixel(app->scn.camera[0], cam.distance, rect.height),
                      &app->con);
@@ -208,6 +219,7 @@ std::string LayoutJson(int w, int h) {
         << f->state().behavior << "\",\n  \"waypoints\": " << app->waypoints.size()
         << ",\n  \"banner\": " << rect(BannerRect({w - kPanelWidth, 0, kPanelWidth, h}), false);
   }
+  out << ",\n  \"plan\": " << PlanJson(h);
   out << ",\n  \"views\": {";
   const char* names[] = {"iso", "top", "xz", "xy"};
   bool first = true;

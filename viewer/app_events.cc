@@ -25,6 +25,14 @@ static void HandleAction(PanelAction action) {
       app->session->SetManual(app->ui.values().manual);  // the radio set the value itself
       app->ui.values().manual = app->session->manual();
       break;
+    case PanelAction::kPlanMode: PlanModeChanged(); break;
+    case PanelAction::kFlyPlan: FlyPlan(); break;
+    case PanelAction::kSavePlan: SavePlan(); break;
+    case PanelAction::kLoadPlan: LoadPlan(); break;
+    case PanelAction::kClearPlan:
+      app->plan.Clear();
+      app->plan_selected = -1;
+      break;
     default: break;
   }
 }
@@ -39,6 +47,7 @@ void HandleKey(int key) {
     }
     if (key != GLFW_KEY_R) return;
   }
+  if (PlanKey(key)) return;  // while planning, before the keyboard's actuator keys
   if (app->input && app->input->keyboard().OnKey(key)) return;
   switch (key) {
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(app->window, 1); break;
@@ -91,6 +100,8 @@ void HandleButton(bool press, double x, double y) {
   }
   if (app->ui.OwnsMouse(&st)) {
     HandleAction(app->ui.Event(&st, &app->con));
+  } else if (press ? PlanPress(x, y) : PlanRelease()) {
+    // the automatic mode took it: a waypoint placed, taken or let go on the map
   } else if (press) {
     app->pick = true;
     app->pick_x = x;
@@ -119,7 +130,11 @@ void HandleMove(double x, double y) {
   st.y = y;
   st.type = mjEVENT_MOVE;
   UpdateMouseRect();
-  if (app->ui.OwnsMouse(&st)) HandleAction(app->ui.Event(&st, &app->con));
+  if (app->ui.OwnsMouse(&st)) {
+    HandleAction(app->ui.Event(&st, &app->con));
+  } else {
+    PlanMove(x, y);
+  }
 }
 
 void HandleScroll(double x, double y, double dy) {

@@ -30,7 +30,7 @@ void SetManual(bool manual) {
 void BuildUi() {
   Session& s = *app->session;
   app->ui.Build(s.model(), s.data(), s.glider(), app->catalog, DeviceStatus(),
-                s.mission() != nullptr, &app->con);
+                s.mission() != nullptr, &app->plan.settings(), &app->con);
   app->ui.values().manual = s.manual();
   app->catalog.Locate(s.model_path(), &app->ui.values().glider, &app->ui.values().scene);
   CurrentToPanel();
@@ -69,6 +69,11 @@ void Restart() {
     app->error_box = path + ": " + error;
     return;
   }
+  InstallSession(std::move(next));
+}
+
+void InstallSession(std::unique_ptr<Session> next) {
+  std::string error;
   if (app->session->logging()) {
     if (!app->session->CloseLog(&error)) app->error_box = error;
   }

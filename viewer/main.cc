@@ -75,6 +75,7 @@ int Run(int argc, char** argv) {
     AgreeOrigins(o.origin_lat.has_value(), &*app->mission, &app->origin, &app->have_origin);
     app->waypoints = MissionWaypoints(*app->mission);
   }
+  InitPlan();  // the automatic mode starts from --mission, or from nothing at the origin
   app->placement.map = app->map ? &*app->map : nullptr;
   app->placement.origin = app->origin;
   app->placement.group = kMapGroup;
@@ -228,6 +229,7 @@ int Run(int argc, char** argv) {
     const int ui_w = app->ui.width();
     const mjrRect views = {ui_w, 0, w - ui_w - kPanelWidth, h};
     DrawViews(views);
+    FitPlanIfDue();
     DrawPanel({w - kPanelWidth, 0, kPanelWidth, h}, views);
     char status[240];
     std::snprintf(status, sizeof(status), "%s, %s\n%s",

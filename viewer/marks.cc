@@ -54,6 +54,23 @@ bool ProjectToWindow(const mjvGLCamera& cam, const mjrRect& rect, const mjtNum p
   return true;
 }
 
+bool UnprojectOrtho(const mjvGLCamera& cam, const mjrRect& rect, double x, double y,
+                    mjtNum p[3]) {
+  if (!cam.orthographic || rect.width <= 0 || rect.height <= 0) return false;
+  const double f[3] = {cam.forward[0], cam.forward[1], cam.forward[2]};
+  const double u[3] = {cam.up[0], cam.up[1], cam.up[2]};
+  const double r[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2],
+                       f[0] * u[1] - f[1] * u[0]};
+  const double half_h = 0.5 * (cam.frustum_top - cam.frustum_bottom);
+  const double half_w = half_h * rect.width / static_cast<double>(rect.height);
+  const double xn = 2 * (x - rect.left) / rect.width - 1;
+  const double yn = 2 * (y - rect.bottom) / rect.height - 1;
+  const double xc = cam.frustum_center + xn * half_w;
+  const double yc = 0.5 * (cam.frustum_top + cam.frustum_bottom) + yn * half_h;
+  for (int i = 0; i < 3; ++i) p[i] = cam.pos[i] + xc * r[i] + yc * u[i];
+  return true;
+}
+
 bool NavigationMarks::Pick(const mjvGLCamera& cam, const mjrRect& rect, double x, double y,
                            double tolerance) {
   int best = -1;

@@ -41,6 +41,10 @@ class NavigationMarks {
 // window pixel (bottom-up) of a world point seen by camera `cam` in `rect`; false if behind it
 bool ProjectToWindow(const mjvGLCamera& cam, const mjrRect& rect, const mjtNum p[3], double* x,
                      double* y);
+// the inverse for an orthographic camera: the world point under window pixel (x, y) (bottom-up)
+// on the camera's plane through its focus; false for a perspective camera
+bool UnprojectOrtho(const mjvGLCamera& cam, const mjrRect& rect, double x, double y,
+                    mjtNum p[3]);
 
 }  // namespace glider::viewer
 

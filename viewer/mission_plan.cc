@@ -157,6 +157,12 @@ gm::Mission MissionPlan::ToMission(const std::string& glider) const {
   return m;
 }
 
+void MissionPlan::Reanchor(sim::GeoOrigin origin) {
+  if (origin.lat_deg == origin_.lat_deg && origin.lon_deg == origin_.lon_deg) return;
+  if (!start_) start_ = sim::LatLon{origin_.lat_deg, origin_.lon_deg};
+  origin_ = origin;
+}
+
 int MissionPlan::Add(sim::LatLon p, int at) {
   const int n = static_cast<int>(waypoints_.size());
   if (at < 0 || at > n) at = n;

@@ -47,6 +47,8 @@ class MissionPlan {
   PlanSettings& settings() { return settings_; }
   const PlanSettings& settings() const { return settings_; }
   const sim::GeoOrigin& origin() const { return origin_; }
+  // the same plan in the frame of another origin (the map's): an unset start becomes explicit
+  void Reanchor(sim::GeoOrigin origin);
   sim::LatLon start() const { return start_.value_or(sim::LatLon{origin_.lat_deg, origin_.lon_deg}); }
   void SetStart(sim::LatLon p) { start_ = p; }
   const std::vector<sim::LatLon>& waypoints() const { return waypoints_; }

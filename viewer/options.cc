@@ -29,6 +29,8 @@ flying:
                             .mi; the flight software flies it until the pilot moves an input
                             (then MANUAL: the pilot flies), M hands control back; needs a
                             model with the sea surface (slocum_calibrated_surface, ...)
+  --plan FILE               where the Plan panel's Save and Load go (default plan.toml): the
+                            automatic mode's mission, clicked on the top view's map
   --start UTC               the start, e.g. 2026-03-01T12:00:00Z (default: the mission's);
                             mission events carry UTC times, ocean files are read from then
                             (--start-time: the same)
@@ -129,6 +131,8 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
       o.log_path = next();
     } else if (a == "--mission") {
       o.mission_path = next();
+    } else if (a == "--plan") {
+      o.plan_path = next();
     } else if (a == "--ocean") {
       o.ocean = next();
     } else if (a == "--start-time" || a == "--start") {

@@ -14,6 +14,7 @@ struct ViewerOptions {
   std::string model_path;
   std::string schedule_path, replay_path, log_path;
   std::string mission_path;               // --mission: the flight software flies it
+  std::string plan_path = "plan.toml";    // --plan: the automatic mode saves and loads here
   std::optional<double> start_time_s;     // --start (UTC, s since 1970): the mission's start
   std::string ocean;                      // --ocean FILE[,FILE]: fly through ocean files
   std::string view = "all";               // all, iso, top, xz, xy

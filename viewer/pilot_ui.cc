@@ -53,7 +53,7 @@ int PilotUi::width() const { return hidden_ ? 0 : ui_->width; }
 
 void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
                     const ModelCatalog& catalog, const std::string& device_status,
-                    bool mission, mjrContext* con) {
+                    bool mission, PlanSettings* plan, mjrContext* con) {
   m_ = m;
   d_ = d;
   mjUI* ui = ui_.get();
@@ -78,6 +78,22 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
                                 Def(mjITEM_STATIC, "Take over", 1, nullptr,
                                     "any input\nM: mission")});
   }
+
+  // the automatic mode: waypoints clicked on the map, the yo and surfacings, then fly
+  plan_sect_ = AddSection(ui, "Plan",
+      {Def(mjITEM_RADIO, "Map click", 1, &values_.plan_click, "Off\nWaypoint\nStart"),
+       Def(mjITEM_SLIDERNUM, "Dive to (m)", 1, &plan->dive_depth_m, "5 1000"),
+       Def(mjITEM_SLIDERNUM, "Climb to (m)", 1, &plan->climb_depth_m, "0 100"),
+       Def(mjITEM_SLIDERNUM, "Altitude (m)", 1, &plan->dive_altitude_m, "0 100"),
+       Def(mjITEM_SLIDERNUM, "Surface (h)", 1, &plan->surface_every_h, "0 12"),
+       Def(mjITEM_CHECKINT, "Up at waypts", 1, &plan->surface_at_waypoints, ""),
+       Def(mjITEM_CHECKINT, "Aim off current", 1, &plan->current_correction, ""),
+       Def(mjITEM_SLIDERNUM, "Capture (m)", 1, &plan->capture_radius_m, "10 1000"),
+       Def(mjITEM_BUTTON, "Fly plan", 1, nullptr, ""),
+       Def(mjITEM_BUTTON, "Save plan", 1, nullptr, ""),
+       Def(mjITEM_BUTTON, "Load plan", 1, nullptr, ""),
+       Def(mjITEM_BUTTON, "Clear waypoints", 1, nullptr, "")});
+  ui->sect[plan_sect_].state = mjSECT_CLOSED;  // opened by a click on its title
 
   auto lines = [](const std::vector<std::string>& names) {
     std::string text;
@@ -140,7 +156,12 @@ PanelAction PilotUi::Event(mjuiState* state, mjrContext* con) {
     if (!std::strcmp(it->name, "Step")) return PanelAction::kStep;
     if (!std::strcmp(it->name, "Reset")) return PanelAction::kReset;
     if (!std::strcmp(it->name, "Restart")) return PanelAction::kRestart;
+    if (!std::strcmp(it->name, "Fly plan")) return PanelAction::kFlyPlan;
+    if (!std::strcmp(it->name, "Save plan")) return PanelAction::kSavePlan;
+    if (!std::strcmp(it->name, "Load plan")) return PanelAction::kLoadPlan;
+    if (!std::strcmp(it->name, "Clear waypoints")) return PanelAction::kClearPlan;
   }
+  if (it->sectionid == plan_sect_ && it->type == mjITEM_RADIO) return PanelAction::kPlanMode;
   if (it->sectionid == current_sect_) return PanelAction::kCurrentChanged;
   if (it->sectionid == mission_sect_ && it->type == mjITEM_RADIO) {
     return PanelAction::kManualChanged;

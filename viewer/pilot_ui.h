@@ -12,6 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include "sim/glider_model.h"
+#include "viewer/mission_plan.h"
 #include "viewer/model_catalog.h"
 #include "viewer/plot_vars.h"
 
@@ -28,11 +29,13 @@ struct PanelValues {
   int plot[kPlotVariables] = {1, 1};  // depth and pitch at first
   int feedback = 0;            // force feedback on the device
   int manual = 0;              // a mission: 0 the flight software flies, 1 the pilot
+  int plan_click = 0;          // the automatic mode: a click on the map 0 does nothing,
+                               // 1 adds a waypoint (or takes one), 2 sets the start
 };
 
 // what a click on the panel asks for
 enum class PanelAction { kNone, kStep, kReset, kRestart, kCurrentChanged, kControlChanged,
-                         kManualChanged };
+                         kManualChanged, kPlanMode, kFlyPlan, kSavePlan, kLoadPlan, kClearPlan };
 
 class PilotUi {
  public:
@@ -40,10 +43,10 @@ class PilotUi {
   ~PilotUi();
 
   // (re)builds the sections for this model and data (after a start or a Restart); with a
-  // mission, a Mission section (who flies: Mission / Manual)
+  // mission, a Mission section (who flies: Mission / Manual); the Plan section edits `plan`
   void Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
              const ModelCatalog& catalog, const std::string& device_status, bool mission,
-             mjrContext* con);
+             PlanSettings* plan, mjrContext* con);
   PanelValues& values() { return values_; }
   int width() const;
   bool hidden() const { return hidden_; }
@@ -72,7 +75,8 @@ class PilotUi {
   const mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   std::vector<double> shown_ctrl_;
-  int controls_sect_ = -1, current_sect_ = -1, input_sect_ = -1, mission_sect_ = -1;
+  int controls_sect_ = -1, current_sect_ = -1, input_sect_ = -1, mission_sect_ = -1,
+      plan_sect_ = -1;
   char status_[mjMAXUINAME * 2] = "";
 };
 

@@ -212,6 +212,23 @@ void Session::Record() {
   }
   marks_.Track(state_);
   history_.Add(state_);
+  if (!track_.empty() && state_.t - last_track_t_ < kTrackInterval) return;
+  last_track_t_ = state_.t;
+  // a long flight keeps its whole path, the older half at half the density
+  auto add = [](std::vector<TrackPoint>& v, const TrackPoint& p) {
+    if (v.size() >= kTrackPoints) {
+      size_t kept = 0;
+      for (size_t i = 0; i < v.size() / 2; i += 2) v[kept++] = v[i];
+      for (size_t i = v.size() / 2; i < v.size(); ++i) v[kept++] = v[i];
+      v.resize(kept);
+    }
+    v.push_back(p);
+  };
+  add(track_, {state_.east, state_.north, state_.depth});
+  if (mission_) {
+    const sim::mission::EastNorth& dr = mission_->state().dr;
+    add(belief_track_, {dr.east, dr.north, state_.depth});
+  }
 }
 
 bool Session::Advance(int steps, std::string* error) {
@@ -259,6 +276,8 @@ bool Session::Reset(std::string* error) {
   failure_.clear();
   marks_ = NavigationMarks(marks_.spacing());
   history_.Clear();
+  track_.clear();
+  belief_track_.clear();
   std::string ignored;
   CloseLog(&ignored);  // the log holds one flight from its start: it ends at a reset
   SetManual(false);  // the mission flies again from its start

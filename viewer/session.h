@@ -85,8 +85,16 @@ class Session {
   void SetManual(bool manual);
   bool manual() const { return mission_ && mission_->manual(); }
   NavigationMarks& marks() { return marks_; }
-  // one state a simulated second: the track the views draw and the plots' data
+  // one state a simulated second: the plots' data
   const PlotHistory& history() const { return history_; }
+  // the tracks the views draw, a point every kTrackInterval simulated seconds from the start
+  // (the oldest half thinned out beyond kTrackPoints): where the glider went, and a mission's
+  // believed track (its dead reckoning, at the glider's true depth)
+  struct TrackPoint { double east, north, depth; };
+  static constexpr double kTrackInterval = 2;
+  static constexpr size_t kTrackPoints = 40000;
+  const std::vector<TrackPoint>& track() const { return track_; }
+  const std::vector<TrackPoint>& belief_track() const { return belief_track_; }
 
  private:
   Session() : marks_(25) {}
@@ -118,6 +126,8 @@ class Session {
   std::string failure_;
   NavigationMarks marks_;
   PlotHistory history_{5000};
+  std::vector<TrackPoint> track_, belief_track_;
+  double last_track_t_ = 0;
 };
 
 

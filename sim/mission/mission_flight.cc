@@ -175,7 +175,7 @@ void MissionFlight::SetManual(bool manual) {
                       manual ? "the pilot takes over: the behaviours rest"
                              : "the flight software takes back the actuators"},
                      truth.east, truth.north, truth.depth, here.lat_deg, here.lon_deg,
-                     nav_->position(), state_.behavior, state_.waypoint});
+                     nav_->position(), state_.behavior, state_.waypoint, nav_->current()});
 }
 
 bool MissionFlight::Step(std::string* error) {
@@ -331,7 +331,7 @@ void MissionFlight::Cycle() {
   st.endurance_s = battery_.EnduranceLeft(s.t);
   for (const Event& e : events) {
     events_.push_back({e, truth.east, truth.north, truth.depth, here.lat_deg, here.lon_deg,
-                       st.dr, st.behavior, st.waypoint});
+                       st.dr, st.behavior, st.waypoint, st.dac});
   }
 }
 

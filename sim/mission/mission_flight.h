@@ -47,6 +47,7 @@ struct MissionEvent {
   EastNorth dr;
   std::string behavior;
   int waypoint = -1;
+  EastNorth dac;  // the depth-averaged current estimate after it, m/s
 };
 
 class MissionFlight {
