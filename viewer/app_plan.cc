@@ -375,10 +375,13 @@ std::string PlanJson(int h) {
       << s.surface_at_waypoints << ", \"current_correction\": " << s.current_correction
       << ", \"capture_radius_m\": " << Num(s.capture_radius_m);
   if (const gm::MissionFlight* f = app->session->mission()) {
-    int fixes = 0;
-    for (const gm::MissionEvent& e : f->events()) fixes += e.event.kind == "gps_fix";
-    out << ", \"fixes\": " << fixes << ", \"belief_points\": "
-        << app->session->belief_track().size();
+    int fixes = 0, reached = 0;
+    for (const gm::MissionEvent& e : f->events()) {
+      fixes += e.event.kind == "gps_fix";
+      reached += e.event.kind == "waypoint";
+    }
+    out << ", \"fixes\": " << fixes << ", \"waypoints_reached\": " << reached
+        << ", \"belief_points\": " << app->session->belief_track().size();
   }
   out << "}";
   return out.str();
