@@ -91,7 +91,12 @@ void DrawViews(const mjrRect& area) {
                                                                : 0.003 * cam.distance,
                  &app->scn);
     AddTrack(view == View::kIsometric ? 0.01 : 0.004 * cam.distance, &app->scn);
-    s.marks().Draw(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
+    // marks every 25 m of track: at most 4 pixels across in the plan and side views, so that
+    // at a map's scale they do not hide the track
+    s.marks().Draw(view == View::kIsometric
+                       ? 0.15
+                       : std::min(0.012 * cam.distance, last_px > 0 ? 4 * last_px : 1e9),
+                   &app->scn);
     mjr_render(rect, &app->scn, &app->con);
     app->view_camera[v] = app->scn.camera[0];
     app->view_rect[v] = rect;

@@ -55,6 +55,7 @@ void HandleKey(int key) {
     case GLFW_KEY_S: ++app->steps_requested; v.run = 0; break;
     case GLFW_KEY_R: app->reset = true; break;
     case GLFW_KEY_M: SetManual(false); break;  // a mission flies again
+    case GLFW_KEY_F: app->plan_fit = true; break;  // the top view out to the whole route
     case GLFW_KEY_TAB: app->ui.set_hidden(!app->ui.hidden()); break;
     case GLFW_KEY_0: v.view = 0; break;
     case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4:

@@ -222,6 +222,7 @@ void FlyPlan() {
   app->mission = m;
   app->waypoints = MissionWaypoints(m);
   InstallSession(std::move(next));
+  app->plan_fit = true;  // the route in the top view
   app->ui.values().plan_click = 0;
   app->ui.values().run = 1;
 }
