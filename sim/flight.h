@@ -92,6 +92,8 @@ class Flight {
   const SetPoints& set_points() const { return live_; }
   // the current's target (where the ramp goes; the present current is in opt.wind)
   const CurrentSetPoint& current_target() const { return current_target_; }
+  // the schedule has current columns: it sets the target whenever their value changes
+  bool HasScheduledCurrent() const;
   // the glider's parts in the model
   const GliderModel& glider() const { return glider_; }
   // the model's timestep, s (near the surface it may be the scene's smaller one, see
@@ -123,7 +125,6 @@ class Flight {
   double LocalDensity() const;              // water density at the CB (plugin sensor), kg/m^3
   double NetBuoyancyAtZeroBladder() const;  // from the sensors of the last forward pass, kg
   void ApplySchedule();
-  bool HasScheduledCurrent() const;
   CurrentSetPoint ScheduledCurrent(double t) const;  // the schedule's current at t
   // someone else wrote opt.wind since the flight did (MuJoCo's tools edit it live): that value
   // is the current from now on, at once, and the model's own for a Reset

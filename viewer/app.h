@@ -64,6 +64,8 @@ struct App {
   int steps_requested = 0;        // single steps from the panel or the S key
   bool reset = false, restart = false;
   bool ui_stale = false;          // the panel shows values changed since: redraw it once
+  std::vector<PlotFigure> plots;  // the figures drawn last frame, and the selected left out
+  std::vector<int> plots_left_out;
 };
 
 // the viewer of this process
@@ -73,6 +75,8 @@ inline App* app = nullptr;
 void CurrentToPanel();  // the current panel from the flight's current target
 void PanelToCurrent();  // the flight's current target from the current panel (it ramps)
 std::string DeviceStatus();
+// the panel's lines that change under it: set points, the current, the device
+void RefreshPanel();
 void BuildUi();
 void MakeRendering();   // scene, GL context, inset and panel for the session's model
 void Restart();         // a new session from the model chooser (the old one stays on failure)

@@ -88,7 +88,8 @@ std::unique_ptr<PilotInput> MakePilotInput(const ViewerOptions& options,
     if (!device) return nullptr;
   }
   haptics::InputDevice* raw = device.get();
-  auto input = std::make_unique<PilotInput>(std::move(device), std::move(mapping));
+  auto input =
+      std::make_unique<PilotInput>(std::move(device), std::move(mapping), options.device);
 #ifdef GLIDER_HAVE_FALCON
   // the grip's LEDs: green while it flies the glider, blue while it pushes back
   if (auto* falcon = dynamic_cast<haptics::falcon::FalconDevice*>(raw)) {

@@ -167,8 +167,8 @@ void DrawPanel(const mjrRect& panel, const mjrRect& views) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, {views.left, 40, views.width, views.height},
                 titles.c_str(), values.c_str(), &app->con);
   }
-  DrawPlots(s.history(), app->ui.values().plot, {panel.left, 0, panel.width, plot_h},
-                &app->con);
+  app->plots = DrawPlots(s.history(), app->ui.values().plot, {panel.left, 0, panel.width, plot_h},
+                         &app->con, &app->plots_left_out);
 }
 
 std::string LayoutJson(int w, int h) {
@@ -216,7 +216,20 @@ std::string LayoutJson(int w, int h) {
     out << (first ? "" : ",") << "\n    \"" << names[v] << "\": " << rect(app->view_rect[v], false);
     first = false;
   }
-  out << "\n  },\n  \"ui\": {";
+  // the plots: each figure's variable, rectangle and its top and bottom tick labels
+  out << "\n  },\n  \"plots\": [";
+  for (size_t i = 0; i < app->plots.size(); ++i) {
+    const PlotFigure& p = app->plots[i];
+    out << (i ? "," : "") << "\n    {\"name\": \"" << PlotVariableAt(p.variable).name
+        << "\", \"rect\": " << rect(p.rect, false) << ", \"top\": \"" << p.top_label
+        << "\", \"bottom\": \"" << p.bottom_label << "\"}";
+  }
+  std::vector<std::string> left_out, cut;
+  for (int i : app->plots_left_out) left_out.push_back(PlotVariableAt(i).name);
+  out << "\n  ],\n  \"plots_left_out\": " << quoted_list(left_out)
+      << ",\n  \"ui_cut\": " << quoted_list(app->ui.cut()) << ",\n  \"ui_height\": "
+      << app->ui.height();
+  out << ",\n  \"ui\": {";
   first = true;
   for (const auto& [name, r] : app->ui.ItemRects(h)) {
     out << (first ? "" : ",") << "\n    \"" << name << "\": " << rect(r, true);

@@ -1,6 +1,8 @@
 // Building the panel and the rendering for a session, the current panel, and Restart.
 #include "viewer/app.h"
 
+#include <array>
+
 namespace glider::viewer {
 
 void CurrentToPanel() {
@@ -19,6 +21,24 @@ void PanelToCurrent() {
 
 std::string DeviceStatus() { return app->input ? app->input->Status() : "keyboard"; }
 
+CurrentReadout PanelCurrent() {
+  const sim::Flight& f = app->session->flight();
+  CurrentReadout r;
+  r.target = f.current_target();
+  const std::array<double, 3> w = f.WaterVelocity();  // the ramp's present value, a file's
+  r.acting = sim::CurrentSetPointOf(physics::Vec3(w[0], w[1], w[2]));
+  r.source = f.HasScheduledCurrent() ? CurrentReadout::Source::kSchedule
+             : f.has_ocean()         ? CurrentReadout::Source::kOceanFile
+                                     : CurrentReadout::Source::kPanel;
+  return r;
+}
+
+void RefreshPanel() {
+  const std::string name = app->input ? app->input->DeviceName() : "keyboard";
+  const std::string state = app->input ? app->input->DeviceState() : "";
+  app->ui.Refresh(&app->uistate, &app->con, name, state, PanelCurrent());
+}
+
 void SetManual(bool manual) {
   Session& s = *app->session;
   if (!s.mission() || s.manual() == manual) return;
@@ -29,8 +49,10 @@ void SetManual(bool manual) {
 
 void BuildUi() {
   Session& s = *app->session;
-  app->ui.Build(s.model(), s.data(), s.glider(), app->catalog, DeviceStatus(),
-                s.mission() != nullptr, &app->con);
+  app->ui.Build(s.model(), s.data(), s.glider(), app->catalog, s.mission() != nullptr,
+                &app->con);
+  // the keys' steps for this glider (the session's data is at its start, forward-computed)
+  if (app->input) app->input->keyboard().set_steps(KeyStepsFor(s.model(), s.data(), s.glider()));
   app->ui.values().manual = s.manual();
   app->catalog.Locate(s.model_path(), &app->ui.values().glider, &app->ui.values().scene);
   CurrentToPanel();
@@ -38,6 +60,7 @@ void BuildUi() {
   glfwGetFramebufferSize(app->window, &w, &h);
   app->ui.Layout(&app->uistate, w, h);
   app->ui.Update(&app->uistate, &app->con);
+  RefreshPanel();
 }
 
 // -- events: GLFW's callbacks and the input script both come through here

@@ -249,7 +249,7 @@ int Run(int argc, char** argv) {
       app->ui.Update(&app->uistate, &app->con);
       app->ui_stale = false;
     }
-    app->ui.Refresh(&app->uistate, &app->con, DeviceStatus());
+    RefreshPanel();
     app->ui.Render(&app->uistate, &app->con);
     if (!app->error_box.empty()) DrawErrorBox(views, app->error_box, &app->con);
 

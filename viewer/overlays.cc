@@ -5,8 +5,14 @@
 #include <cstdio>
 
 #include "viewer/geo_map.h"
+#include "viewer/round_off.h"
 
 namespace glider::viewer {
+
+namespace {
+// what is printed with so many decimals, without a "-0.00" (round_off.h)
+double P(double v, int decimals) { return PrintedZero(v, decimals); }
+}  // namespace
 
 void StateText(const sim::GliderState& s, const std::optional<LatLonText>& where,
                std::string* titles, std::string* values) {
@@ -24,9 +30,11 @@ void StateText(const sim::GliderState& s, const std::optional<LatLonText>& where
                 "%.1f s\n%.2f m\n%.1f / %.1f m\n%s\n%.2f / %.2f deg\n%.1f deg\n%.3f m/s\n"
                 "%.2f / %.2f deg\n%+.3f kg\n%+.0f cc\n%.4f m / %.1f deg\n%.1f deg\n"
                 "%.3f %.3f %.3f\n%.3f %.3f %.3f",
-                s.t, s.depth, s.north, s.east, latlon, s.pitch_deg, s.roll_deg, s.heading_deg,
-                s.speed, s.alpha_deg, s.beta_deg, s.mb_kg, s.bladder_cc, s.rrx_m, s.gamma_deg,
-                s.rudder_deg, s.u, s.v, s.w, s.v_north, s.v_east, s.v_down);
+                s.t, P(s.depth, 2), P(s.north, 1), P(s.east, 1), latlon, P(s.pitch_deg, 2),
+                P(s.roll_deg, 2), P(s.heading_deg, 1), P(s.speed, 3), P(s.alpha_deg, 2),
+                P(s.beta_deg, 2), P(s.mb_kg, 3), P(s.bladder_cc, 0), P(s.rrx_m, 4),
+                P(s.gamma_deg, 1), P(s.rudder_deg, 1), P(s.u, 3), P(s.v, 3), P(s.w, 3),
+                P(s.v_north, 3), P(s.v_east, 3), P(s.v_down, 3));
   *values = buf;
 }
 
@@ -35,8 +43,9 @@ void MarkText(const sim::GliderState& s, std::string* titles, std::string* value
   *titles = "selected mark\ntime\ndepth\nnorth / east\npitch / roll\nheading\nspeed\n"
             "alpha / beta\nm_b";
   std::snprintf(buf, sizeof(buf), "\n%.1f s\n%.2f m\n%.1f / %.1f m\n%.2f / %.2f deg\n%.1f deg\n"
-                "%.3f m/s\n%.2f / %.2f deg\n%+.3f kg", s.t, s.depth, s.north, s.east, s.pitch_deg,
-                s.roll_deg, s.heading_deg, s.speed, s.alpha_deg, s.beta_deg, s.mb_kg);
+                "%.3f m/s\n%.2f / %.2f deg\n%+.3f kg", s.t, P(s.depth, 2), P(s.north, 1),
+                P(s.east, 1), P(s.pitch_deg, 2), P(s.roll_deg, 2), P(s.heading_deg, 1),
+                P(s.speed, 3), P(s.alpha_deg, 2), P(s.beta_deg, 2), P(s.mb_kg, 3));
   *values = buf;
 }
 

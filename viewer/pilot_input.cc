@@ -6,14 +6,17 @@
 #include <optional>
 
 #include "haptics/force_feedback.h"
+#include "viewer/round_off.h"
 
 namespace glider::viewer {
 
-PilotInput::PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping)
+PilotInput::PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping,
+                       std::string name)
     : keyboard_mapping_(haptics::AxisMapping::Defaults("keyboard")),
       mouse_mapping_(MouseDevice::DefaultMapping()),
       device_(std::move(device)),
-      mapping_(std::move(mapping)) {
+      mapping_(std::move(mapping)),
+      name_(!name.empty() ? std::move(name) : device_ ? device_->Name() : "keyboard") {
   // without a device the mapping is the keyboard's
   if (!device_) keyboard_mapping_ = mapping_;
 }
@@ -92,7 +95,7 @@ void PilotInput::Update(const mjModel* m, mjData* d, double dt, bool hold, bool 
       continue;  // untouched: the panel's sliders may have set it
     }
     const double lo = m->actuator_ctrlrange[2 * i], hi = m->actuator_ctrlrange[2 * i + 1];
-    d->ctrl[i] = lo + (std::clamp(it->second, -1.0, 1.0) + 1) / 2 * (hi - lo);
+    d->ctrl[i] = SnapZero(lo + (std::clamp(it->second, -1.0, 1.0) + 1) / 2 * (hi - lo), hi - lo);
   }
 }
 
@@ -141,11 +144,17 @@ std::vector<std::string> PilotInput::TakeButtonPresses() {
 }
 
 std::string PilotInput::Status() const {
-  if (!device_) return "keyboard";
+  if (!device_) return name_;
   const auto& s = device_->State();
-  if (s.connected) return device_->Name() + (s.status.empty() ? "" : " (" + s.status + ")");
-  return device_->Name() + " not connected" + (s.status.empty() ? "" : " (" + s.status + ")") +
-         ": keyboard";
+  if (s.connected) return name_ + (s.status.empty() ? "" : " (" + s.status + ")");
+  return name_ + " " + DeviceState();
+}
+
+std::string PilotInput::DeviceState() const {
+  if (!device_) return "keys and mouse";
+  const auto& s = device_->State();
+  if (s.connected) return s.status.empty() ? "connected" : s.status;
+  return "not connected" + (s.status.empty() ? "" : " (" + s.status + ")") + ": keyboard";
 }
 
 }  // namespace glider::viewer

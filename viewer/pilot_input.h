@@ -24,8 +24,11 @@ namespace glider::viewer {
 class PilotInput {
  public:
   // device may be null (keyboard only: then the mapping is the keyboard's); CheckModel checks
-  // the mapping against the device's (or the keyboard's) axes
-  PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping);
+  // the mapping against the device's (or the keyboard's) axes. `name` is what the pilot chose
+  // (--device: "falcon-emulator" for the emulated Falcon, whose driver calls itself "falcon");
+  // empty, the device's own name
+  PilotInput(std::unique_ptr<haptics::InputDevice> device, haptics::AxisMapping mapping,
+             std::string name = "");
 
   KeyboardDevice& keyboard() { return keyboard_; }
   MouseDevice& mouse() { return mouse_; }
@@ -56,8 +59,12 @@ class PilotInput {
   }
   // the force last sent to the device (N, device frame; zeros without one)
   const std::array<double, 3>& last_force() const { return last_force_; }
-  // "keyboard", "falcon", "falcon not connected (unplugged: ...): keyboard" ...
+  // "keyboard", "falcon-emulator", "falcon not connected (unplugged: ...): keyboard" ...
   std::string Status() const;
+  // the same in two parts for the panel: the device's name, and its state ("connected",
+  // "homing: ...", "not connected (...): keyboard")
+  const std::string& DeviceName() const { return name_; }
+  std::string DeviceState() const;
   // the feedback settings (the mapping's, with enabled from the command line or the panel)
   haptics::FeedbackConfig& feedback() { return mapping_.feedback; }
 
@@ -69,6 +76,7 @@ class PilotInput {
   haptics::AxisMapping mouse_mapping_;
   std::unique_ptr<haptics::InputDevice> device_;
   haptics::AxisMapping mapping_;
+  std::string name_;
   bool device_active_ = false;
   bool touched_ = false;
   std::vector<double> touch_reference_;  // the device's axes when yielding began (empty: not)

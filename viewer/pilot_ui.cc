@@ -1,8 +1,11 @@
 #include "viewer/pilot_ui.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+
+#include "viewer/round_off.h"
 
 namespace glider::viewer {
 
@@ -38,10 +41,56 @@ std::string Fit(const std::string& text) {
   return text.size() <= kMax ? text : text.substr(0, kMax - 3) + "...";
 }
 
-std::string Range(double lo, double hi) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.6g %.6g", lo, hi);
+// a slider's "min max divisions"
+std::string Range(double lo, double hi, int divisions = 200) {
+  char buf[80];
+  std::snprintf(buf, sizeof(buf), "%.6g %.6g %d", lo, hi, divisions);
   return buf;
+}
+
+int TextWidth(const char* text, const mjrContext* con) {
+  int w = 0;
+  for (const char* c = text; *c; ++c) w += con->charWidth[static_cast<unsigned char>(*c)];
+  return w;
+}
+
+// mjui draws a text only while it is narrower than its room: cut with "..." to fit
+std::string Clip(const std::string& text, int room, const mjrContext* con) {
+  std::string out = text;
+  while (!out.empty() && TextWidth(out.c_str(), con) >= room) {
+    out = out.size() > 4 ? out.substr(0, out.size() - 4) + "..." : "";
+  }
+  return out;
+}
+
+// names mjui draws in the label column left of the item (ui_main.c: radio and later types, and
+// statics, when named)
+bool NameInLabelColumn(const mjuiItem& it) {
+  return it.name[0] && (it.type >= mjITEM_RADIO || it.type == mjITEM_STATIC);
+}
+
+bool IsCheckOrButton(const mjuiItem& it) {
+  return it.type == mjITEM_BUTTON || it.type == mjITEM_CHECKINT || it.type == mjITEM_CHECKBYTE;
+}
+
+bool HasOptions(const mjuiItem& it) {
+  return it.type == mjITEM_SELECT || it.type == mjITEM_RADIO || it.type == mjITEM_STATIC;
+}
+
+// the water acting, "acting: 0.120 m/s  0 / 90 deg" (V_c, alpha_c / beta_c)
+std::string CurrentText(const sim::CurrentSetPoint& c) {
+  char buf[80];
+  std::snprintf(buf, sizeof(buf), "acting: %.3f m/s  %.0f / %.0f deg", SnapZero(c.mps, 1),
+                SnapZero(c.alpha_deg, 360), SnapZero(c.beta_deg, 360));
+  return buf;
+}
+
+const char* SourceText(CurrentReadout::Source s) {
+  switch (s) {
+    case CurrentReadout::Source::kSchedule: return "set by the schedule (locked)";
+    case CurrentReadout::Source::kOceanFile: return "ocean file + sliders";
+    default: return "set by the sliders";
+  }
 }
 
 }  // namespace
@@ -52,8 +101,7 @@ PilotUi::~PilotUi() = default;
 int PilotUi::width() const { return hidden_ ? 0 : ui_->width; }
 
 void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
-                    const ModelCatalog& catalog, const std::string& device_status,
-                    bool mission, mjrContext* con) {
+                    const ModelCatalog& catalog, bool mission, mjrContext* con) {
   m_ = m;
   d_ = d;
   mjUI* ui = ui_.get();
@@ -105,10 +153,21 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
   }
   controls_sect_ = AddSection(ui, "Controls", controls);
 
+  // the target in the paper's form: V_c in 0.01 m/s, the angles in whole degrees round the
+  // circle (alpha_c = 180 deg is the paper's current from astern); then the water acting
   current_sect_ = AddSection(ui, "Current",
-             {Def(mjITEM_SLIDERNUM, "Speed (m/s)", 1, &values_.current[0], "0 1"),
-              Def(mjITEM_SLIDERNUM, "alpha_c (deg)", 1, &values_.current[1], "-90 90"),
-              Def(mjITEM_SLIDERNUM, "beta_c (deg)", 1, &values_.current[2], "-180 180")});
+             {Def(mjITEM_SLIDERNUM, "Speed (m/s)", 1, &values_.current[0], Range(0, 1, 100)),
+              Def(mjITEM_SLIDERNUM, "alpha_c (deg)", 1, &values_.current[1],
+                  Range(-180, 180, 360)),
+              Def(mjITEM_SLIDERNUM, "beta_c (deg)", 1, &values_.current[2],
+                  Range(-180, 180, 360)),
+              Def(mjITEM_STATIC, "", 1, nullptr, "-\n-")});
+  current_source_ = CurrentReadout::Source::kPanel;
+  shown_target_ = {values_.current[0], values_.current[1], values_.current[2]};
+
+  // before the plots: the device's state stays on screen with every plot listed
+  input_sect_ = AddSection(ui, "Input", {Def(mjITEM_STATIC, "", 1, nullptr, "-\n-"),
+                           Def(mjITEM_CHECKINT, "Force feedback", 1, &values_.feedback, "")});
 
   std::vector<mjuiDef> plots;
   for (int i = 0; i < kPlotVariables; ++i) {
@@ -116,13 +175,75 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
   }
   AddSection(ui, "Plot", plots);
 
-  std::snprintf(status_, sizeof(status_), "%s", Fit(device_status).c_str());
-  input_sect_ = AddSection(ui, "Input", {Def(mjITEM_STATIC, "Device", 1, nullptr, status_),
-                           Def(mjITEM_CHECKINT, "Force feedback", 1, &values_.feedback, "")});
-
+  FitSpacing(con);
   mjui_resize(ui, con);
   mjr_addAux(ui->auxid, ui->width, ui->maxheight, ui->spacing.samples, con);
+  cut_ = FindCut(con);
   shown_ctrl_.assign(d->ctrl, d->ctrl + m->nu);
+}
+
+void PilotUi::FitSpacing(const mjrContext* con) {
+  mjUI* ui = ui_.get();
+  const mjuiThemeSpacing base = mjui_themeSpacing(0);
+  // spacing is in unscaled pixels, text widths in the context's
+  const double scale = con->fontScale / 100.0;
+  const int pad = static_cast<int>(std::ceil(2 * base.texthor * scale)) + 1;
+  int label = 0, content = 0, column = 0, radio = 0;
+  for (int s = 0; s < ui->nsect; ++s) {
+    for (int i = 0; i < ui->sect[s].nitem; ++i) {
+      const mjuiItem& it = ui->sect[s].item[i];
+      const int name = TextWidth(it.name, con) + pad;
+      if (NameInLabelColumn(it)) label = std::max(label, name);
+      if (IsCheckOrButton(it)) column = std::max(column, name);
+      if (!HasOptions(it)) continue;
+      for (int k = 0; k < it.multi.nelem; ++k) {
+        const int w = TextWidth(it.multi.name[k], con) + pad;
+        if (it.type == mjITEM_RADIO) {
+          radio = std::max(radio, 2 * w);  // two to a row
+        } else {
+          content = std::max(content, w);
+        }
+      }
+    }
+  }
+  auto unscaled = [&](int px) { return static_cast<int>(std::ceil(px / scale)); };
+  ui->spacing.label = std::max(base.label, unscaled(label));
+  // everything right of the section's edges: section gaps, the scroll bar, the item sides
+  const int frame = 2 * base.section + base.scroll + 2 * base.itemside;
+  const int total = std::max({base.total, unscaled(content) + ui->spacing.label + frame,
+                              2 * unscaled(column) + base.itemmid + frame,
+                              unscaled(radio) + frame});
+  ui->spacing.total = std::min(total, kMaxUiWidth);
+}
+
+std::vector<std::string> PilotUi::FindCut(const mjrContext* con) const {
+  // the rooms mjui_render gives each text (ui_main.c); a text shows whole while narrower
+  const mjUI* ui = ui_.get();
+  const double scale = con->fontScale / 100.0;
+  const int texthor = static_cast<int>(ui->spacing.texthor * scale);
+  const int label_room = static_cast<int>(ui->spacing.label * scale) - 2 * texthor;
+  std::vector<std::string> cut;
+  auto check = [&](const mjuiSection& sect, const char* text, int room) {
+    if (TextWidth(text, con) >= room) cut.push_back(std::string(sect.name) + ":" + text);
+  };
+  for (int s = 0; s < ui->nsect; ++s) {
+    const mjuiSection& sect = ui->sect[s];
+    const int column_room = (sect.rtitle.width - static_cast<int>(2 * ui->spacing.itemside * scale) -
+                             static_cast<int>(ui->spacing.itemmid * scale)) / 2 - 2 * texthor;
+    check(sect, sect.name, sect.rtitle.width - 2 * texthor);
+    for (int i = 0; i < sect.nitem; ++i) {
+      const mjuiItem& it = sect.item[i];
+      if (NameInLabelColumn(it)) check(sect, it.name, label_room);
+      if (it.type == mjITEM_BUTTON) check(sect, it.name, it.rect.width);
+      if (it.type == mjITEM_CHECKINT || it.type == mjITEM_CHECKBYTE) {
+        check(sect, it.name, column_room);
+      }
+      if (!HasOptions(it)) continue;
+      const int room = (it.type == mjITEM_RADIO ? it.rect.width / 2 : it.rect.width) - 2 * texthor;
+      for (int k = 0; k < it.multi.nelem; ++k) check(sect, it.multi.name[k], room);
+    }
+  }
+  return cut;
 }
 
 void PilotUi::Layout(mjuiState* state, int window_width, int window_height) {
@@ -136,6 +257,11 @@ PanelAction PilotUi::Event(mjuiState* state, mjrContext* con) {
   if (hidden_) return PanelAction::kNone;
   mjuiItem* it = mjui_event(ui_.get(), state, con);
   if (!it) return PanelAction::kNone;
+  if (it->type == mjITEM_SLIDERNUM) {
+    // mjui's lo * (1 - x) + hi * x leaves round-off where the value should be 0
+    mjtNum* v = static_cast<mjtNum*>(it->pdata);
+    *v = SnapZero(*v, it->slider.range[1] - it->slider.range[0]);
+  }
   if (it->type == mjITEM_BUTTON) {
     if (!std::strcmp(it->name, "Step")) return PanelAction::kStep;
     if (!std::strcmp(it->name, "Reset")) return PanelAction::kReset;
@@ -152,7 +278,18 @@ PanelAction PilotUi::Event(mjuiState* state, mjrContext* con) {
   return PanelAction::kNone;
 }
 
-void PilotUi::Refresh(const mjuiState* state, mjrContext* con, const std::string& device_status) {
+bool PilotUi::SetLine(int sect, int item, int line, const std::string& text,
+                      const mjrContext* con) {
+  mjuiItem& it = ui_->sect[sect].item[item];
+  const int room = it.rect.width - 2 * static_cast<int>(ui_->spacing.texthor * con->fontScale / 100.0);
+  const std::string shown = Clip(text.empty() ? "-" : text, room, con);
+  if (shown == it.multi.name[line]) return false;
+  std::snprintf(it.multi.name[line], sizeof(it.multi.name[line]), "%s", shown.c_str());
+  return true;
+}
+
+void PilotUi::Refresh(const mjuiState* state, mjrContext* con, const std::string& device_name,
+                      const std::string& device_state, const CurrentReadout& current) {
   // the sliders follow set points that the keyboard, a device or a schedule moved
   bool moved = false;
   for (int i = 0; i < m_->nu; ++i) moved |= shown_ctrl_[i] != d_->ctrl[i];
@@ -160,12 +297,28 @@ void PilotUi::Refresh(const mjuiState* state, mjrContext* con, const std::string
     shown_ctrl_.assign(d_->ctrl, d_->ctrl + m_->nu);
     mjui_update(controls_sect_, -1, ui_.get(), state, con);
   }
-  mjuiItem& status = ui_->sect[input_sect_].item[0];
-  const std::string text = Fit(device_status);
-  if (text != status.multi.name[0]) {
-    std::snprintf(status.multi.name[0], sizeof(status.multi.name[0]), "%s", text.c_str());
-    mjui_update(input_sect_, 0, ui_.get(), state, con);
+  // the current's target as the flight has it (a schedule sets it), what acts, who sets it; a
+  // schedule's current locks the sliders: it would set its own again at its next change
+  bool current_changed = false;
+  if (current.target != shown_target_) {
+    shown_target_ = current.target;
+    values_.current[0] = current.target.mps;
+    values_.current[1] = current.target.alpha_deg;
+    values_.current[2] = current.target.beta_deg;
+    current_changed = true;
   }
+  if (current.source != current_source_) {
+    current_source_ = current.source;
+    const int enabled = current.source != CurrentReadout::Source::kSchedule;
+    for (int k = 0; k < 3; ++k) ui_->sect[current_sect_].item[k].state = enabled;
+    current_changed = true;
+  }
+  current_changed |= SetLine(current_sect_, 3, 0, CurrentText(current.acting), con);
+  current_changed |= SetLine(current_sect_, 3, 1, SourceText(current.source), con);
+  if (current_changed) mjui_update(current_sect_, -1, ui_.get(), state, con);
+  bool device_changed = SetLine(input_sect_, 0, 0, "device: " + device_name, con);
+  device_changed |= SetLine(input_sect_, 0, 1, device_state, con);
+  if (device_changed) mjui_update(input_sect_, 0, ui_.get(), state, con);
 }
 
 void PilotUi::Render(const mjuiState* state, mjrContext* con) {

@@ -62,6 +62,8 @@ class Session {
   }
   // where the current is going (after Reset: the initial current)
   const sim::CurrentSetPoint& current_target() const { return flight_->current_target(); }
+  // the flight flown (the water at the glider, who sets the current)
+  const sim::Flight& flight() const { return *flight_; }
   // after Advance: the pilot's state now, recorded in the track, marks and plots
   const sim::GliderState& state() const { return state_; }
   // ends the log (committing what was flown); false with a message if it cannot be written
