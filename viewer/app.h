@@ -75,6 +75,8 @@ inline App* app = nullptr;
 void CurrentToPanel();  // the current panel from the flight's current target
 void PanelToCurrent();  // the flight's current target from the current panel (it ramps)
 std::string DeviceStatus();
+// the water acting on the glider, the current's target and who sets it
+CurrentReadout PanelCurrent();
 // the panel's lines that change under it: set points, the current, the device
 void RefreshPanel();
 void BuildUi();

@@ -229,6 +229,18 @@ std::string LayoutJson(int w, int h) {
   out << "\n  ],\n  \"plots_left_out\": " << quoted_list(left_out)
       << ",\n  \"ui_cut\": " << quoted_list(app->ui.cut()) << ",\n  \"ui_height\": "
       << app->ui.height();
+  // the current panel: its target, the water acting at the glider, who sets the target
+  const CurrentReadout c = PanelCurrent();
+  auto paper = [](const sim::CurrentSetPoint& p) {
+    std::ostringstream s;
+    s << "[" << p.mps << ", " << p.alpha_deg << ", " << p.beta_deg << "]";
+    return s.str();
+  };
+  const char* source = c.source == CurrentReadout::Source::kSchedule    ? "schedule"
+                       : c.source == CurrentReadout::Source::kOceanFile ? "ocean file"
+                                                                         : "panel";
+  out << ",\n  \"current\": {\"target\": " << paper(c.target) << ", \"acting\": "
+      << paper(c.acting) << ", \"source\": \"" << source << "\"}";
   out << ",\n  \"ui\": {";
   first = true;
   for (const auto& [name, r] : app->ui.ItemRects(h)) {

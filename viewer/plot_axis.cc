@@ -9,10 +9,11 @@ namespace glider::viewer {
 
 namespace {
 
-// the range's bounds as multiples of p holding [min, max]; how many p it spans
+// the range's bounds as multiples of p holding [min, max] (give or take a hundredth of p: a
+// depth of -0.01 m at the start does not add a decade above the surface); how many p it spans
 int Snap(double min, double max, double p, double* lo, double* hi) {
-  *lo = std::floor(min / p) * p;
-  *hi = std::ceil(max / p) * p;
+  *lo = std::floor(min / p + 0.01) * p;
+  *hi = std::ceil(max / p - 0.01) * p;
   return static_cast<int>(std::lround((*hi - *lo) / p));
 }
 
@@ -45,22 +46,24 @@ PlotAxis NiceAxis(double min, double max, double min_span, int max_intervals) {
     p *= 10;
     k = Snap(min, max, p, &a.lo, &a.hi);
   }
-  // the most steps of 0.1, 0.2, 0.5, 1, 2 or 5 decades that the figure has room for
+  // steps of 0.1, 0.2, 0.5, 1, 2 or 5 decades that divide the span: as many as the figure has
+  // room for, give or take (fewer on a tie), and never a single one when more are possible
   const double steps[] = {0.1, 0.2, 0.5, 1, 2, 5};
-  int best = 0, fewest = 0;
-  double best_step = 1;
+  const int room = std::max(2, max_intervals);
+  int best = 0, best_score = 0;
+  double best_step = k;
   for (double s : steps) {
     const double n = k / s;
     const int m = static_cast<int>(std::lround(n));
-    if (m < 1 || std::abs(n - m) > 1e-9) continue;  // the step does not divide the span
-    if (m <= std::max(2, max_intervals) && m > best) {
+    if (m < 2 || std::abs(n - m) > 1e-9) continue;  // the step does not divide the span
+    const int score = 2 * std::abs(m - room) + (m > room);
+    if (!best || score < best_score) {
       best = m;
+      best_score = score;
       best_step = s;
     }
-    if (fewest == 0 || m < fewest) fewest = m;
   }
-  a.intervals = best ? best : fewest;
-  if (!best) best_step = k / static_cast<double>(fewest);
+  a.intervals = best ? best : 1;
   a.decimals = DecimalsFor(std::min(best_step, 1.0) * p);
   return a;
 }

@@ -16,7 +16,7 @@ struct PlotAxis {
 
 // a range holding [min, max] (at least min_span wide) whose bounds are multiples of the decade of
 // its span, the rounding mjr_figure applies itself, so the figure keeps it as it is; split into
-// at most max_intervals (>= 2) steps of 1, 2 or 5 times a power of ten where the span allows
+// about max_intervals (>= 2) steps of 1, 2 or 5 times a power of ten
 constexpr double kMinSpanFloor = 1e-6;
 PlotAxis NiceAxis(double min, double max, double min_span, int max_intervals);
 

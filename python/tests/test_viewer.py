@@ -320,13 +320,17 @@ def test_plot_variables_are_selectable(tmp_path):
     img, lay, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "20", "--steps-per-frame",
                          "200", name="two")
     assert plot_panes(img, lay) == 2  # depth and pitch
-    clicks = [f"1 click {x} {y}" for x, y in (centre(lay["ui"]["Plot:roll"]),
-                                              centre(lay["ui"]["Plot:speed"]))]
+    # the Plot section is the panel's last, partly below an 800 px window: the wheel over the
+    # panel brings it up
+    scroll = "1 scroll 100 400 -10"
+    _, scrolled, _ = viewer(tmp_path, "--frames", "3", script=[scroll], name="scrolled")
+    clicks = [scroll] + [f"2 click {x} {y}" for x, y in (centre(scrolled["ui"]["Plot:roll"]),
+                                                         centre(scrolled["ui"]["Plot:speed"]))]
     img4, _, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "20", "--steps-per-frame",
                         "200", script=clicks, name="four")
     assert plot_panes(img4, lay) == 4
-    off = [f"1 click {x} {y}" for x, y in (centre(lay["ui"]["Plot:depth"]),
-                                           centre(lay["ui"]["Plot:pitch"]))]
+    off = [scroll] + [f"2 click {x} {y}" for x, y in (centre(scrolled["ui"]["Plot:depth"]),
+                                                      centre(scrolled["ui"]["Plot:pitch"]))]
     img0, _, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "20", "--steps-per-frame",
                         "200", script=off, name="none")
     assert plot_panes(img0, lay) == 0

@@ -55,7 +55,8 @@ def test_emulated_falcon_from_cold_flies_a_dive(tmp_path):
                     "3.6,0,-0.025,0.100\n")
     rows, layout = run(tmp_path, SLOCUM, 150, "--device", "falcon-emulator", "--grip-script",
                        str(grip), "--firmware", str(firmware))
-    assert layout["device"] == "falcon"
+    # the device the pilot chose, not the driver's own name for it
+    assert layout["device"] == "falcon-emulator"
     assert rows[0]["bladder_cc"] == 0  # nothing moves before homing
     last = rows[-30:]
     assert all(r["bladder_cc"] < -150 and r["pitch_deg"] < -20 for r in last)
@@ -80,7 +81,7 @@ def test_unplugged_falcon_hands_over_to_the_keyboard(tmp_path):
     climb = ["120 key PAGE_UP"] * 12 + ["120 key DOWN"] * 20
     rows, layout = run(tmp_path, SLOCUM, 160, "--device", "falcon-emulator", "--grip-script",
                        str(grip), "--emulator-unplug-ms", "2500", script=climb)
-    assert "falcon not connected (unplugged" in layout["device"]
+    assert "falcon-emulator not connected (unplugged" in layout["device"]
     assert layout["device"].endswith("keyboard")
     dive = [r for r in rows if 20 < r["t"] < 100]
     assert dive and all(r["bladder_cc"] < -150 for r in dive)  # the Falcon flew this part

@@ -6,3 +6,6 @@ glider_test(viewer_input_test glider_viewer_lib)
 glider_test(png_writer_test glider_viewer_lib)
 # a mission in the viewer: options, origins, the session flying it, manual takeover (no window)
 glider_test(viewer_mission_test glider_viewer_lib)
+# the pilot's fixes: plot axes and labels, figures that fit, key steps per glider, round-off,
+# device names (no window needed)
+glider_test(viewer_pilot_test glider_viewer_lib)
