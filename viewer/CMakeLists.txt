@@ -6,7 +6,7 @@ target_link_libraries(glider_viewer_geo PUBLIC glider_sim mujoco::mujoco)
 # everything but main, so the tests can link it
 add_library(glider_viewer_lib STATIC views.cc png_writer.cc replay.cc marks.cc model_catalog.cc
             plot_vars.cc plot_axis.cc input_script.cc options.cc session.cc keyboard_device.cc
-            pilot_input.cc pilot_ui.cc overlays.cc app_devices.cc map_inset.cc
+            pilot_input.cc pilot_ui.cc text_fit.cc overlays.cc app_devices.cc map_inset.cc
             mouse_device.cc mission_view.cc)
 target_link_libraries(glider_viewer_lib PUBLIC glider_sim glider_viewer_geo haptics_core glfw)
 target_include_directories(glider_viewer_lib PUBLIC "${CMAKE_SOURCE_DIR}")

@@ -11,7 +11,7 @@ namespace glider::viewer {
 
 namespace {
 // what is printed with so many decimals, without a "-0.00" (round_off.h)
-double P(double v, int decimals) { return PrintedZero(v, decimals); }
+double Tidy(double v, int decimals) { return PrintedZero(v, decimals); }
 }  // namespace
 
 void StateText(const sim::GliderState& s, const std::optional<LatLonText>& where,
@@ -30,11 +30,12 @@ void StateText(const sim::GliderState& s, const std::optional<LatLonText>& where
                 "%.1f s\n%.2f m\n%.1f / %.1f m\n%s\n%.2f / %.2f deg\n%.1f deg\n%.3f m/s\n"
                 "%.2f / %.2f deg\n%+.3f kg\n%+.0f cc\n%.4f m / %.1f deg\n%.1f deg\n"
                 "%.3f %.3f %.3f\n%.3f %.3f %.3f",
-                s.t, P(s.depth, 2), P(s.north, 1), P(s.east, 1), latlon, P(s.pitch_deg, 2),
-                P(s.roll_deg, 2), P(s.heading_deg, 1), P(s.speed, 3), P(s.alpha_deg, 2),
-                P(s.beta_deg, 2), P(s.mb_kg, 3), P(s.bladder_cc, 0), P(s.rrx_m, 4),
-                P(s.gamma_deg, 1), P(s.rudder_deg, 1), P(s.u, 3), P(s.v, 3), P(s.w, 3),
-                P(s.v_north, 3), P(s.v_east, 3), P(s.v_down, 3));
+                s.t, Tidy(s.depth, 2), Tidy(s.north, 1), Tidy(s.east, 1), latlon,
+                Tidy(s.pitch_deg, 2), Tidy(s.roll_deg, 2), Tidy(s.heading_deg, 1),
+                Tidy(s.speed, 3), Tidy(s.alpha_deg, 2), Tidy(s.beta_deg, 2), Tidy(s.mb_kg, 3),
+                Tidy(s.bladder_cc, 0), Tidy(s.rrx_m, 4), Tidy(s.gamma_deg, 1),
+                Tidy(s.rudder_deg, 1), Tidy(s.u, 3), Tidy(s.v, 3), Tidy(s.w, 3),
+                Tidy(s.v_north, 3), Tidy(s.v_east, 3), Tidy(s.v_down, 3));
   *values = buf;
 }
 
@@ -43,9 +44,10 @@ void MarkText(const sim::GliderState& s, std::string* titles, std::string* value
   *titles = "selected mark\ntime\ndepth\nnorth / east\npitch / roll\nheading\nspeed\n"
             "alpha / beta\nm_b";
   std::snprintf(buf, sizeof(buf), "\n%.1f s\n%.2f m\n%.1f / %.1f m\n%.2f / %.2f deg\n%.1f deg\n"
-                "%.3f m/s\n%.2f / %.2f deg\n%+.3f kg", s.t, P(s.depth, 2), P(s.north, 1),
-                P(s.east, 1), P(s.pitch_deg, 2), P(s.roll_deg, 2), P(s.heading_deg, 1),
-                P(s.speed, 3), P(s.alpha_deg, 2), P(s.beta_deg, 2), P(s.mb_kg, 3));
+                "%.3f m/s\n%.2f / %.2f deg\n%+.3f kg", s.t, Tidy(s.depth, 2),
+                Tidy(s.north, 1), Tidy(s.east, 1), Tidy(s.pitch_deg, 2), Tidy(s.roll_deg, 2),
+                Tidy(s.heading_deg, 1), Tidy(s.speed, 3), Tidy(s.alpha_deg, 2),
+                Tidy(s.beta_deg, 2), Tidy(s.mb_kg, 3));
   *values = buf;
 }
 

@@ -6,11 +6,11 @@
 #include <cstring>
 
 #include "viewer/round_off.h"
+#include "viewer/text_fit.h"
 
 namespace glider::viewer {
 
 namespace {
-
 
 mjuiDef Def(int type, const char* name, int state, void* data, const std::string& other) {
   mjuiDef d{};
@@ -48,19 +48,9 @@ std::string Range(double lo, double hi, int divisions = 200) {
   return buf;
 }
 
-int TextWidth(const char* text, const mjrContext* con) {
-  int w = 0;
-  for (const char* c = text; *c; ++c) w += con->charWidth[static_cast<unsigned char>(*c)];
-  return w;
-}
-
-// mjui draws a text only while it is narrower than its room: cut with "..." to fit
-std::string Clip(const std::string& text, int room, const mjrContext* con) {
-  std::string out = text;
-  while (!out.empty() && TextWidth(out.c_str(), con) >= room) {
-    out = out.size() > 4 ? out.substr(0, out.size() - 4) + "..." : "";
-  }
-  return out;
+// a spacing of the theme in the context's pixels (mjui's SCL)
+int Px(int spacing, const mjrContext* con) {
+  return static_cast<int>(spacing * con->fontScale / 100.0);
 }
 
 // names mjui draws in the label column left of the item (ui_main.c: radio and later types, and
@@ -187,7 +177,7 @@ void PilotUi::FitSpacing(const mjrContext* con) {
   const mjuiThemeSpacing base = mjui_themeSpacing(0);
   // spacing is in unscaled pixels, text widths in the context's
   const double scale = con->fontScale / 100.0;
-  const int pad = static_cast<int>(std::ceil(2 * base.texthor * scale)) + 1;
+  const int pad = 2 * Px(base.texthor, con) + 1;  // a text shows while narrower than its room
   int label = 0, content = 0, column = 0, radio = 0;
   for (int s = 0; s < ui->nsect; ++s) {
     for (int i = 0; i < ui->sect[s].nitem; ++i) {
@@ -219,17 +209,16 @@ void PilotUi::FitSpacing(const mjrContext* con) {
 std::vector<std::string> PilotUi::FindCut(const mjrContext* con) const {
   // the rooms mjui_render gives each text (ui_main.c); a text shows whole while narrower
   const mjUI* ui = ui_.get();
-  const double scale = con->fontScale / 100.0;
-  const int texthor = static_cast<int>(ui->spacing.texthor * scale);
-  const int label_room = static_cast<int>(ui->spacing.label * scale) - 2 * texthor;
+  const int texthor = Px(ui->spacing.texthor, con);
+  const int label_room = Px(ui->spacing.label, con) - 2 * texthor;
   std::vector<std::string> cut;
   auto check = [&](const mjuiSection& sect, const char* text, int room) {
     if (TextWidth(text, con) >= room) cut.push_back(std::string(sect.name) + ":" + text);
   };
   for (int s = 0; s < ui->nsect; ++s) {
     const mjuiSection& sect = ui->sect[s];
-    const int column_room = (sect.rtitle.width - static_cast<int>(2 * ui->spacing.itemside * scale) -
-                             static_cast<int>(ui->spacing.itemmid * scale)) / 2 - 2 * texthor;
+    const int column_room = (sect.rtitle.width - 2 * Px(ui->spacing.itemside, con) -
+                             Px(ui->spacing.itemmid, con)) / 2 - 2 * texthor;
     check(sect, sect.name, sect.rtitle.width - 2 * texthor);
     for (int i = 0; i < sect.nitem; ++i) {
       const mjuiItem& it = sect.item[i];
@@ -281,8 +270,8 @@ PanelAction PilotUi::Event(mjuiState* state, mjrContext* con) {
 bool PilotUi::SetLine(int sect, int item, int line, const std::string& text,
                       const mjrContext* con) {
   mjuiItem& it = ui_->sect[sect].item[item];
-  const int room = it.rect.width - 2 * static_cast<int>(ui_->spacing.texthor * con->fontScale / 100.0);
-  const std::string shown = Clip(text.empty() ? "-" : text, room, con);
+  const int room = it.rect.width - 2 * Px(ui_->spacing.texthor, con);
+  const std::string shown = ClipText(text.empty() ? "-" : text, room, con);
   if (shown == it.multi.name[line]) return false;
   std::snprintf(it.multi.name[line], sizeof(it.multi.name[line]), "%s", shown.c_str());
   return true;

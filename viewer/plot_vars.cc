@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "viewer/text_fit.h"
+
 namespace glider::viewer {
 
 namespace {
@@ -36,12 +38,6 @@ constexpr int kAxisRoom = 36;
 constexpr int kNoteRoom = 22;
 // pixels between grid lines at the least (labels do not touch)
 constexpr int kMinGridPx = 22;
-
-int TextWidth(const std::string& text, const mjrContext* con) {
-  int w = 0;
-  for (unsigned char c : text) w += con->charWidth[c];
-  return w;
-}
 
 }  // namespace
 
@@ -102,9 +98,7 @@ std::vector<PlotFigure> DrawPlots(const PlotHistory& history, const int selected
     for (size_t k = 0; k < left_out->size(); ++k) {
       note += std::string(k ? ", " : " ") + kVariables[(*left_out)[k]].name;
     }
-    while (note.size() > 4 && TextWidth(note, con) > rect.width - 20) {
-      note = note.substr(0, note.size() - 4) + "...";
-    }
+    note = ClipText(note, rect.width - 20, con);  // the overlay's padding
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, {rect.left, rect.bottom, rect.width, kNoteRoom},
                 note.c_str(), nullptr, con);
   }

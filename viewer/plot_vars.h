@@ -65,7 +65,7 @@ struct PlotFigure {
 // figures are at least this tall (title, curve and tick labels readable); more selected than
 // fit are left out, the last in menu order first, and named under the plots: a pilot glancing
 // at the plots in flight should not have to page through them
-constexpr int kMinFigureHeight = 100;
+constexpr int kMinFigureHeight = 90;
 // how many figures fit a plot area this tall
 int FiguresThatFit(int height);
 

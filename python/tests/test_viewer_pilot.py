@@ -18,6 +18,7 @@ CLIMB_KEYS = ["150 key PAGE_UP"] * 12 + ["150 key DOWN"] * 20
 # scrolls the control panel to its end (the wheel over it)
 SCROLL_DOWN = "1 scroll 100 400 -10"
 NUMBER = re.compile(r"^-?\d+(\.\d+)?$")
+MIN_FIGURE = 90  # px, viewer/plot_vars.h kMinFigureHeight
 
 
 def figure(lay, name):
@@ -88,7 +89,7 @@ def test_every_plot_has_plain_tick_labels_and_room_to_read(tmp_path):
         got = [p["name"] for p in shown["plots"]]
         assert got == selected[:len(got)] and shown["plots_left_out"] == selected[len(got):]
         for p in shown["plots"]:
-            assert p["rect"][3] >= 100, p  # tall enough to read
+            assert p["rect"][3] >= MIN_FIGURE, p  # tall enough to read
             for label in (p["top"], p["bottom"]):
                 assert NUMBER.match(label), (p["name"], label)  # never "4e+02"
             seen[p["name"]] = p
@@ -103,7 +104,7 @@ def test_six_plots_show_four_figures_and_name_the_other_two(tmp_path):
     img, six, _ = viewer(tmp_path, "--schedule", CYCLE, "--frames", "40", "--steps-per-frame",
                          "400", script=[SCROLL_DOWN] + clicks_on(
                              lay, ["roll", "heading", "speed", "alpha"]), name="six")
-    # a 464 px plot area: four figures of at least 100 px, not six strips of 77
+    # a 464 px plot area: four figures of 100 px, not six strips of 77
     assert [p["name"] for p in six["plots"]] == ["depth", "pitch", "roll", "heading"]
     assert all(p["rect"][3] >= 100 for p in six["plots"])
     assert six["plots_left_out"] == ["speed", "alpha"]
@@ -128,6 +129,14 @@ def test_every_section_of_the_panel_is_on_the_default_window(tmp_path):
     _, scrolled, _ = viewer(tmp_path, "--frames", "3", script=[SCROLL_DOWN], name="scrolled")
     x, y, w, h = scrolled["ui"]["Plot:rudder"]
     assert 0 <= y and y + h <= 800
+    # a mission's section pushes the Plot section below the window: the wheel reaches it too
+    mission = glidersim.repo_path("missions", "yo_altitude.toml")
+    _, flying, _ = viewer(tmp_path, "--mission", mission, "--frames", "3", script=[SCROLL_DOWN],
+                          model="slocum_calibrated_surface", name="mission")
+    assert "section:Mission" in flying["ui"]
+    for k in ("section:Plot", "Plot:rudder", "Input:Force feedback"):
+        x, y, w, h = flying["ui"][k]
+        assert 0 <= y and y + h <= 800, k
 
 
 def fake_models(tmp_path, names):

@@ -35,8 +35,8 @@ TEST(PlotAxis, RoundRangesAndPlainLabels) {
   EXPECT_EQ(Labels(depth), (std::vector<std::string>{"0", "100", "200", "300", "400", "500"}));
   // the Slocum's mass position: millimetres, not "0.4"
   const PlotAxis mass = NiceAxis(0.4016, 0.4406, 0.002, 4);
-  EXPECT_EQ(Labels(mass), (std::vector<std::string>{"0.40", "0.41", "0.42", "0.43", "0.44", "0.45"}))
-      << mass.intervals;
+  EXPECT_EQ(Labels(mass),
+            (std::vector<std::string>{"0.40", "0.41", "0.42", "0.43", "0.44", "0.45"}));
   // a steady value gets its variable's narrowest span, centred
   const PlotAxis steady = NiceAxis(90, 90, 2, 4);
   EXPECT_LE(steady.lo, 89);
@@ -106,7 +106,7 @@ TEST(PlotVars, DepthRunsDownAndHeadingIsUnwrapped) {
 
 TEST(PlotVars, FiguresStayReadable) {
   EXPECT_EQ(FiguresThatFit(464), 4);  // the plot area at 1280x800
-  EXPECT_EQ(FiguresThatFit(224), 1);  // with a mission's lines
+  EXPECT_EQ(FiguresThatFit(224), 2);  // with a mission's lines: depth and pitch
   EXPECT_EQ(FiguresThatFit(40), 1);   // one however small
   for (int h : {224, 464, 580, 1000}) EXPECT_GE((h - 36) / FiguresThatFit(h), kMinFigureHeight);
 }
