@@ -8,12 +8,14 @@
 
 #include <GLFW/glfw3.h>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include <mujoco/mujoco.h>
 
+#include "viewer/current_arrows.h"
 #include "viewer/geo_map.h"
 #include "viewer/input_script.h"
 #include "viewer/map_inset.h"
@@ -22,7 +24,9 @@
 #include "viewer/options.h"
 #include "viewer/pilot_input.h"
 #include "viewer/pilot_ui.h"
+#include "viewer/seabed_view.h"
 #include "viewer/session.h"
+#include "viewer/view_axes.h"
 #include "viewer/views.h"
 
 namespace glider::viewer {
@@ -64,6 +68,15 @@ struct App {
   int steps_requested = 0;        // single steps from the panel or the S key
   bool reset = false, restart = false;
   bool ui_stale = false;          // the panel shows values changed since: redraw it once
+  // the ocean on screen (app_draw.cc), made for the session's model when it first draws
+  const mjModel* ocean_model = nullptr;
+  std::unique_ptr<SeabedView> seabed;
+  std::unique_ptr<CurrentField> current;
+  double xz_right_deg = 90;        // the xz view's rightward compass direction
+  ViewTicks ticks[kViews];         // the axes' labels as last drawn
+  double glider_px[kViews][2] = {};  // the glider's window pixel in each view (bottom-up)
+  std::vector<std::array<double, 4>> arrow_px;  // the current arrows in the top view, pixels
+  int contour_segments = 0;        // drawn in the plan views, last frame
 };
 
 // the viewer of this process

@@ -3,12 +3,16 @@
 #include "viewer/app.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <sstream>
 #include <vector>
 
 #include "sim/output_file.h"
+#include "viewer/glider_symbol.h"
 #include "viewer/overlays.h"
 #include "viewer/png_writer.h"
+#include "viewer/water_view.h"
 
 namespace glider::viewer {
 
@@ -58,36 +62,148 @@ static void AddMissionMarks(double radius, mjvScene* scn) {
   add(mjGEOM_SPHERE, dot, at, believed);
 }
 
+// the xz view's rightward compass direction: fixed, or the track's over its last five minutes
+// (steady through a yo's heading wobble; the glider's heading until it has moved 5 m)
+static double XzRightDeg(XzPlane plane) {
+  if (plane == XzPlane::kEast) return 90;
+  if (plane == XzPlane::kNorth) return 0;
+  const auto& track = app->session->history().samples();
+  const sim::GliderState& now = app->session->state();
+  if (!track.empty()) {
+    const auto& then = track[track.size() > 300 ? track.size() - 300 : 0];
+    const double de = now.east - then.east, dn = now.north - then.north;
+    if (std::hypot(de, dn) > 5) return std::atan2(de, dn) * 180 / M_PI;
+  }
+  return now.heading_deg;
+}
+
+// made once per model: the seabed's profile and contours, the current's sampler
+static void EnsureOceanDecor(const mjModel* m) {
+  if (app->ocean_model == m) return;
+  app->ocean_model = m;
+  double surface_z = 0;
+  SurfaceHeight(m, app->session->data(), &surface_z);
+  app->seabed = std::make_unique<SeabedView>(m, surface_z);
+  app->current = std::make_unique<CurrentField>(m, app->session->glider().instance);
+}
+
+// the top view's current arrows: a 5 x 5 lattice a round spacing apart at the glider's depth,
+// the strongest as long as 0.8 of the spacing (the text under the view says its speed)
+static void AddTopCurrent(const mjvGLCamera& gl, const mjrRect& rect, double mpp, double z,
+                          mjvScene* scn, double* max_speed) {
+  Session& s = *app->session;
+  const double spacing = NiceStepAtLeast(mpp * rect.height / 5);
+  const auto arrows = CurrentGrid(app->current.get(), s.model(), s.data(), s.state().east,
+                                  s.state().north, s.state().depth, spacing, 5);
+  *max_speed = 0;
+  for (const CurrentArrow& a : arrows) {
+    *max_speed = std::max(*max_speed, std::hypot(a.v_east, a.v_north));
+  }
+  const double per_mps = 0.8 * spacing / std::max(*max_speed, 1e-3);
+  AddCurrentArrows(arrows, z, per_mps, 4 * mpp, scn);
+  app->arrow_px.clear();
+  for (const CurrentArrow& a : arrows) {
+    if (per_mps * std::hypot(a.v_east, a.v_north) < 2 * mpp) continue;
+    const double dx = 0.5 * per_mps * a.v_east, dy = 0.5 * per_mps * a.v_north;
+    const double from[3] = {a.east - dx, a.north - dy, z}, to[3] = {a.east + dx, a.north + dy, z};
+    double p0[2], p1[2];
+    WorldToPixel(gl, rect, from, p0);
+    WorldToPixel(gl, rect, to, p1);
+    app->arrow_px.push_back({p0[0], p0[1], p1[0], p1[1]});
+  }
+}
+
 void DrawViews(const mjrRect& area) {
   Session& s = *app->session;
   mjModel* m = s.model();
+  mjData* d = s.data();
+  EnsureOceanDecor(m);
   const int choice = app->ui.values().view;
   const float zfar0 = m->vis.map.zfar;
+  double surface_z = std::nan("");
+  SurfaceHeight(m, d, &surface_z);
+  const XzPlane plane = static_cast<XzPlane>(app->ui.values().xz_plane);
+  app->xz_right_deg = XzRightDeg(plane);
+  const int hull = s.glider().hull;
+  const double glider[3] = {d->xpos[3 * hull], d->xpos[3 * hull + 1], d->xpos[3 * hull + 2]};
+  const double nose[3] = {d->xmat[9 * hull], d->xmat[9 * hull + 3], d->xmat[9 * hull + 6]};
+  app->contour_segments = 0;
   for (int v = 0; v < kViews; ++v) {
     const View view = static_cast<View>(v);
     app->view_drawn[v] = choice == 0 || choice == v + 1;
     if (!app->view_drawn[v]) continue;
     const mjrRect rect = ViewRect(view, choice == 0, area);
+    const bool iso = view == View::kIsometric, plan = view == View::kTop || view == View::kPlanXY;
     mjvCamera cam;
     mjv_defaultCamera(&cam);
-    SetupCamera(view, s.glider().hull, &cam);
+    SetupCamera(view, hull, &cam, app->xz_right_deg);
     cam.distance *= app->zoom[v];
-    // far views need the far plane beyond the camera, and the map only belongs under the top one
-    m->vis.map.zfar = std::max(zfar0, static_cast<float>(4 * cam.distance / m->stat.extent));
+    // far views need the far plane beyond the camera and the water's backdrop, and the map only
+    // belongs under the top one (whose background it is)
+    const bool backdrop = !(view == View::kTop && app->map);
+    // (an orthographic camera stands a fixed way from its focus, whatever the zoom: MuJoCo
+    // scales its frustum instead)
+    const double far_m = iso ? cam.distance + 100
+                             : 1.2 * BackdropDistance(9 * m->stat.extent, cam.distance, !plan);
+    m->vis.map.zfar = std::max({zfar0, static_cast<float>(4 * cam.distance / m->stat.extent),
+                                static_cast<float>(far_m / m->stat.extent)});
     app->vopt.geomgroup[kMapGroup] = view == View::kTop;
-    mjv_updateScene(m, s.data(), &app->vopt, nullptr, &cam, mjCAT_ALL, &app->scn);
+    mjv_updateScene(m, d, &app->vopt, nullptr, &cam, mjCAT_ALL, &app->scn);
     // plan and side views gain nothing from shadows and reflections, which cost the most in
     // software rendering
-    app->scn.flags[mjRND_SHADOW] = app->scn.flags[mjRND_REFLECTION] = view == View::kIsometric;
-    AddMissionMarks(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
-    AddTrack(view == View::kIsometric ? 0.01 : 0.004 * cam.distance, &app->scn);
-    s.marks().Draw(view == View::kIsometric ? 0.15 : 0.012 * cam.distance, &app->scn);
+    app->scn.flags[mjRND_SHADOW] = app->scn.flags[mjRND_REFLECTION] = iso;
+    const mjvGLCamera gl = app->scn.camera[0];
+    const double mpp = MetresPerPixel(gl, cam.distance, rect.height);
+    // how far ahead of the GL camera the glider is
+    const double focus = (glider[0] - gl.pos[0]) * gl.forward[0] +
+                         (glider[1] - gl.pos[1]) * gl.forward[1] +
+                         (glider[2] - gl.pos[2]) * gl.forward[2];
+    const double cam_depth = std::isfinite(surface_z) ? surface_z - gl.pos[2] : -gl.pos[2];
+    SetWaterFog(WaterAt(cam_depth), iso, &app->scn);
+    if (backdrop) {
+      AddWaterDecor(gl, rect, focus, cam.distance, m->vis.global.fovy, surface_z, &app->scn);
+    }
+    if (view == View::kSideXZ) app->seabed->AddProfile(m, d, gl, rect, focus, &app->scn);
+    // the plan views' lines lie between the camera and the glider: nothing hides them
+    const double over = glider[2] + 0.5 * focus;
+    if (plan) app->contour_segments += app->seabed->AddContours(gl, rect, 1.5 * mpp, over, &app->scn);
+    double max_speed = 0;
+    if (view == View::kTop) AddTopCurrent(gl, rect, mpp, over, &app->scn, &max_speed);
+    AddMissionMarks(iso ? 0.15 : 0.012 * cam.distance, &app->scn);
+    AddTrack(iso ? 0.01 : 0.004 * cam.distance, &app->scn);
+    s.marks().Draw(iso ? 0.15 : 0.012 * cam.distance, &app->scn);
+    if (!iso) AddGliderSymbol(gl, glider, nose, mpp, 0.4 * focus, &app->scn);
     mjr_render(rect, &app->scn, &app->con);
+    SetWaterFog({}, false, &app->scn);  // the overlays and the next view draw without it
     app->view_camera[v] = app->scn.camera[0];
     app->view_rect[v] = rect;
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect, ViewName(view), nullptr, &app->con);
-    DrawScaleBar(rect, MetresPerPixel(app->scn.camera[0], cam.distance, rect.height),
-                     &app->con);
+    WorldToPixel(gl, rect, glider, app->glider_px[v]);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rect,
+                ViewName(view, plane, app->xz_right_deg).c_str(), nullptr, &app->con);
+    DrawScaleBar(rect, mpp, &app->con);
+    app->ticks[v] = {};
+    if (view == View::kSideXZ || view == View::kPlanXY) {
+      AxisFrame axes;
+      const double r = app->xz_right_deg * M_PI / 180;
+      const double side_right[3] = {std::sin(r), std::cos(r), 0}, east[3] = {1, 0, 0},
+                   up[3] = {0, 0, 1}, north[3] = {0, 1, 0};
+      std::copy(view == View::kSideXZ ? side_right : east, (view == View::kSideXZ ? side_right : east) + 3, axes.right);
+      std::copy(view == View::kSideXZ ? up : north, (view == View::kSideXZ ? up : north) + 3, axes.up);
+      axes.up_sign = view == View::kSideXZ ? -1 : 1;  // depth, down
+      app->ticks[v] = ComputeTicks(gl, rect, axes);
+      DrawTicks(rect, app->ticks[v], &app->con);
+    }
+    if (view == View::kTop) {
+      char legend[96];
+      std::snprintf(legend, sizeof(legend), "current at %.0f m: longest arrow %.2f m/s",
+                    std::fabs(s.state().depth), max_speed);
+      if (app->seabed->contour_step() > 0) {
+        std::snprintf(legend + std::strlen(legend), sizeof(legend) - std::strlen(legend),
+                      "\ndepth contours every %s", FormatDistance(app->seabed->contour_step()).c_str());
+      }
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, {rect.left, rect.bottom + 30, rect.width, 60},
+                  legend, nullptr, &app->con);
+    }
     if (view == View::kTop && app->inset && !app->inset->empty() && app->have_origin &&
         rect.width > 2 * app->inset->width()) {
       std::vector<InsetMark> marks;
@@ -208,6 +324,46 @@ std::string LayoutJson(int w, int h) {
         << f->state().behavior << "\",\n  \"waypoints\": " << app->waypoints.size()
         << ",\n  \"banner\": " << rect(BannerRect({w - kPanelWidth, 0, kPanelWidth, h}), false);
   }
+  // the ocean on screen: the xz plane, the glider's pixel, the axes' labels, the current arrows
+  const char* plane_names[] = {"along-track", "east", "north"};
+  out << ",\n  \"xz_plane\": \"" << plane_names[std::clamp(app->ui.values().xz_plane, 0, 2)]
+      << "\",\n  \"xz_right_deg\": " << app->xz_right_deg
+      << ",\n  \"contour_segments\": " << app->contour_segments
+      << ",\n  \"contour_step_m\": " << (app->seabed ? app->seabed->contour_step() : 0);
+  const char* short_names[] = {"iso", "top", "xz", "xy"};
+  auto px = [&](double x, double y) {  // bottom-up pixel -> [x, y from the top]
+    std::ostringstream p;
+    p << "[" << x << ", " << h - y << "]";
+    return p.str();
+  };
+  out << ",\n  \"glider_px\": {";
+  for (int v = 0, n = 0; v < kViews; ++v) {
+    if (!app->view_drawn[v] || v == static_cast<int>(View::kIsometric)) continue;
+    out << (n++ ? ", " : "") << "\"" << short_names[v] << "\": "
+        << px(app->glider_px[v][0], app->glider_px[v][1]);
+  }
+  out << "},\n  \"axes\": {";
+  for (int v = 0, n = 0; v < kViews; ++v) {
+    if (!app->view_drawn[v] || app->ticks[v].horizontal.empty()) continue;
+    out << (n++ ? "," : "") << "\n    \"" << short_names[v] << "\": {\"horizontal\": [";
+    for (size_t i = 0; i < app->ticks[v].horizontal.size(); ++i) {
+      const Tick& t = app->ticks[v].horizontal[i];
+      out << (i ? ", " : "") << "[\"" << t.label << "\", " << t.pixel << "]";
+    }
+    out << "], \"vertical\": [";
+    for (size_t i = 0; i < app->ticks[v].vertical.size(); ++i) {
+      const Tick& t = app->ticks[v].vertical[i];
+      out << (i ? ", " : "") << "[\"" << t.label << "\", " << h - t.pixel << "]";
+    }
+    out << "]}";
+  }
+  out << "\n  },\n  \"current_arrows_px\": [";
+  for (size_t i = 0; i < app->arrow_px.size(); ++i) {
+    const auto& a = app->arrow_px[i];
+    out << (i ? ", " : "") << "[" << a[0] << ", " << h - a[1] << ", " << a[2] << ", " << h - a[3]
+        << "]";
+  }
+  out << "]";
   out << ",\n  \"views\": {";
   const char* names[] = {"iso", "top", "xz", "xy"};
   bool first = true;

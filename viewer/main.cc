@@ -99,6 +99,7 @@ int Run(int argc, char** argv) {
     }
   }
   app->ui.values().feedback = o.force_feedback;
+  app->ui.values().xz_plane = o.xz_plane == "east" ? 1 : o.xz_plane == "north" ? 2 : 0;
 
   // the mapping (the keyboard's too) before any window, so that a bad file is exit 2 anywhere
   auto mapping = LoadMapping(o, &error);

@@ -54,6 +54,9 @@ const char* UsageTail() {
   --force-feedback          turn force feedback on (off by default)
 views:
   --view all|iso|top|xz|xy  views to show (default all four)
+  --xz-plane along-track|east|north
+                            the xz view's plane: the track's (default: the glider moves to the
+                            right), or east or north to the right (the panel's XZ plane)
   --map FILE.map|none       map under the top view (default maps/gulf_of_mexico.map)
   --origin LAT,LON          latitude and longitude of the local origin (default: a mission's
                             origin, else its start, else the map's); a mission flies about it
@@ -161,6 +164,11 @@ std::optional<ViewerOptions> ParseOptions(int argc, char** argv, bool* help, std
       if (o.view != "all" && o.view != "iso" && o.view != "top" && o.view != "xz" &&
           o.view != "xy") {
         return fail("--view must be all, iso, top, xz or xy");
+      }
+    } else if (a == "--xz-plane") {
+      o.xz_plane = next();
+      if (o.xz_plane != "along-track" && o.xz_plane != "east" && o.xz_plane != "north") {
+        return fail("--xz-plane must be along-track, east or north");
       }
     } else if (a == "--map") {
       o.map_path = next();

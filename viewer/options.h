@@ -17,6 +17,7 @@ struct ViewerOptions {
   std::optional<double> start_time_s;     // --start (UTC, s since 1970): the mission's start
   std::string ocean;                      // --ocean FILE[,FILE]: fly through ocean files
   std::string view = "all";               // all, iso, top, xz, xy
+  std::string xz_plane = "along-track";   // along-track, east, north
   double mark_spacing = 25;               // m of track between navigation marks
   double click_x = -1, click_y = -1;      // scripted click on the last frame (top-left pixels)
   int frames = 0;                         // scripted: frames to render, then exit

@@ -69,7 +69,8 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
               Def(mjITEM_BUTTON, "Reset", 1, nullptr, ""),
               Def(mjITEM_SLIDERINT, "Speed 2^k", 1, &values_.speed_log2, "0 10"),
               Def(mjITEM_SELECT, "Views", 1, &values_.view,
-                  "All four\nIsometric\nTop\nXZ plane\nXY plane")});
+                  "All four\nIsometric\nTop\nXZ plane\nXY plane"),
+              Def(mjITEM_SELECT, "XZ plane", 1, &values_.xz_plane, "Along-track\nEast\nNorth")});
   // who flies a mission: the flight software, or the pilot (any input takes over, M gives back)
   mission_sect_ = -1;
   if (mission) {

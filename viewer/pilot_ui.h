@@ -22,6 +22,7 @@ struct PanelValues {
   int run = 1;                 // 0 paused, 1 running
   int speed_log2 = 0;          // 2^k times real time
   int view = 0;                // 0 all, 1 isometric, 2 top, 3 xz, 4 xy
+  int xz_plane = 0;            // the xz view's plane: views.h XzPlane
   int glider = 0;              // model chooser: glider and scene, used at the next Restart
   int scene = 0;
   mjtNum current[3] = {0, 0, 0};  // V_c (m/s), alpha_c, beta_c (deg)
