@@ -8,7 +8,7 @@ namespace glider::viewer {
 
 void AddGliderSymbol(const mjvGLCamera& cam, const double p[3], const double nose[3],
                      double metres_per_pixel, double lift, mjvScene* scn) {
-  constexpr double kLengthPx = 34, kWidthPx = 7;
+  constexpr double kLengthPx = 44, kWidthPx = 8;
   // the nose in the view's plane: drop its component along the line of sight
   double f[3] = {cam.forward[0], cam.forward[1], cam.forward[2]}, dir[3];
   const double along = nose[0] * f[0] + nose[1] * f[1] + nose[2] * f[2];
