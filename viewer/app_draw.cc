@@ -138,15 +138,11 @@ void DrawViews(const mjrRect& area) {
     mjv_defaultCamera(&cam);
     SetupCamera(view, hull, &cam, app->xz_right_deg);
     cam.distance *= app->zoom[v];
-    // far views need the far plane beyond the camera and the water's backdrop, and the map only
-    // belongs under the top one (whose background it is)
-    const bool backdrop = !(view == View::kTop && app->map);
-    // (an orthographic camera stands a fixed way from its focus, whatever the zoom: MuJoCo
-    // scales its frustum instead)
-    const double far_m = iso ? cam.distance + 100
-                             : 1.2 * BackdropDistance(9 * m->stat.extent, cam.distance, !plan);
-    m->vis.map.zfar = std::max({zfar0, static_cast<float>(4 * cam.distance / m->stat.extent),
-                                static_cast<float>(far_m / m->stat.extent)});
+    // far views need the far plane beyond the camera (plan views: to a seabed far under the
+    // glider), and the map only belongs under the top one
+    const double far_m = iso ? cam.distance + 100 : plan ? 2000 + 2 * cam.distance
+                                                         : 4 * cam.distance;
+    m->vis.map.zfar = std::max(zfar0, static_cast<float>(far_m / m->stat.extent));
     app->vopt.geomgroup[kMapGroup] = view == View::kTop;
     mjv_updateScene(m, d, &app->vopt, nullptr, &cam, mjCAT_ALL, &app->scn);
     // plan and side views gain nothing from shadows and reflections, which cost the most in
@@ -154,15 +150,14 @@ void DrawViews(const mjrRect& area) {
     app->scn.flags[mjRND_SHADOW] = app->scn.flags[mjRND_REFLECTION] = iso;
     const mjvGLCamera gl = app->scn.camera[0];
     const double mpp = MetresPerPixel(gl, cam.distance, rect.height);
-    // how far ahead of the GL camera the glider is
+    // how far ahead of the GL camera the glider is (an orthographic camera stands a fixed way
+    // from its focus whatever the zoom: MuJoCo scales its frustum instead)
     const double focus = (glider[0] - gl.pos[0]) * gl.forward[0] +
                          (glider[1] - gl.pos[1]) * gl.forward[1] +
                          (glider[2] - gl.pos[2]) * gl.forward[2];
     const double cam_depth = std::isfinite(surface_z) ? surface_z - gl.pos[2] : -gl.pos[2];
     SetWaterFog(WaterAt(cam_depth), iso, &app->scn);
-    if (backdrop) {
-      AddWaterDecor(gl, rect, focus, cam.distance, m->vis.global.fovy, surface_z, &app->scn);
-    }
+    AddWaterDecor(gl, rect, focus, surface_z, &app->scn);
     if (view == View::kSideXZ) app->seabed->AddProfile(m, d, gl, rect, focus, &app->scn);
     // the plan views' lines lie between the camera and the glider: nothing hides them
     const double over = glider[2] + 0.5 * focus;
@@ -174,6 +169,7 @@ void DrawViews(const mjrRect& area) {
     s.marks().Draw(iso ? 0.15 : 0.012 * cam.distance, &app->scn);
     if (!iso) AddGliderSymbol(gl, glider, nose, mpp, 0.4 * focus, &app->scn);
     mjr_render(rect, &app->scn, &app->con);
+    FillWaterBackground(gl, rect, surface_z, s.state().depth);
     SetWaterFog({}, false, &app->scn);  // the overlays and the next view draw without it
     app->view_camera[v] = app->scn.camera[0];
     app->view_rect[v] = rect;

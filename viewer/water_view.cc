@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "viewer/views.h"
 
@@ -31,12 +33,6 @@ void Right(const mjvGLCamera& cam, double r[3]) {
   r[2] = f[0] * u[1] - f[1] * u[0];
 }
 }  // namespace
-
-double BackdropDistance(double focus, double zoom_distance, bool side) {
-  // a side view's bands stand behind the glider as far as the view is zoomed out; a plan
-  // view's lie deep enough for a seabed under the glider to show
-  return focus + (side ? zoom_distance : std::max(zoom_distance, 1500.0));
-}
 
 WaterLook WaterAt(double depth_m) {
   WaterLook w;
@@ -66,7 +62,7 @@ void SetWaterFog(const WaterLook& look, bool on, mjvScene* scn) {
   if (!on) return;
   const float rgba[4] = {look.rgb[0], look.rgb[1], look.rgb[2], 1};
   glFogi(GL_FOG_MODE, GL_LINEAR);
-  glFogf(GL_FOG_START, static_cast<float>(0.08 * look.visibility_m));
+  glFogf(GL_FOG_START, static_cast<float>(0.2 * look.visibility_m));
   glFogf(GL_FOG_END, static_cast<float>(look.visibility_m));
   glFogfv(GL_FOG_COLOR, rgba);
 }
@@ -84,78 +80,115 @@ mjvGeom* AddDecor(int type, const float rgba[4], mjvScene* scn) {
 }
 
 void AddWaterDecor(const mjvGLCamera& cam, const mjrRect& rect, double focus_distance,
-                   double zoom_distance, double fovy_deg, double surface_z, mjvScene* scn) {
+                   double surface_z, mjvScene* scn) {
+  if (!std::isfinite(surface_z)) return;
   double right[3], up[3] = {cam.up[0], cam.up[1], cam.up[2]},
                    fwd[3] = {cam.forward[0], cam.forward[1], cam.forward[2]};
   Right(cam, right);
-  const bool have_surface = std::isfinite(surface_z);
+  const double height = cam.frustum_top - cam.frustum_bottom;
   const double aspect = static_cast<double>(rect.width) / std::max(1, rect.height);
   if (!cam.orthographic) {
-    // a wall beyond the fog's end facing the camera: all fog, the water's colour
-    const double depth = have_surface ? surface_z - cam.pos[2] : -cam.pos[2];
-    const WaterLook look = WaterAt(depth);
-    const double at = 1.3 * look.visibility_m;
-    const double half_h = at * std::tan(0.5 * fovy_deg * M_PI / 180) * 1.5;
-    const float rgba[4] = {look.rgb[0], look.rgb[1], look.rgb[2], 1};
-    if (mjvGeom* g = AddDecor(mjGEOM_BOX, rgba, scn)) {
-      for (int i = 0; i < 3; ++i) g->pos[i] = static_cast<float>(cam.pos[i] + at * fwd[i]);
-      g->size[0] = static_cast<float>(half_h * aspect);
-      g->size[1] = static_cast<float>(half_h);
-      g->size[2] = 0.05f;
-      Orient(right, up, fwd, g->mat);
-    }
-    if (have_surface) {
-      // the surface as a sheet under the plane (a plane is not drawn from below): silvery from
-      // underneath, the sea's blue from above
-      const bool below = cam.pos[2] < surface_z;
-      const float silver[4] = {0.78f, 0.88f, 0.92f, 0.85f}, sea[4] = {0.1f, 0.3f, 0.42f, 0.6f};
-      if (mjvGeom* g = AddDecor(mjGEOM_BOX, below ? silver : sea, scn)) {
-        g->pos[0] = cam.pos[0];
-        g->pos[1] = cam.pos[1];
-        g->pos[2] = static_cast<float>(surface_z - 0.03);
-        g->size[0] = g->size[1] = static_cast<float>(2 * at);
-        g->size[2] = 0.01f;
-        if (!below) g->emission = 0.3f;
-      }
+    // the surface as an opaque sheet just under the plane (a plane is not drawn from below):
+    // silvery from underneath, the sea's blue from above; out to where the fog hides it
+    const bool below = cam.pos[2] < surface_z;
+    const double reach = 2 * WaterAt(below ? surface_z - cam.pos[2] : 0).visibility_m;
+    const float silver[4] = {0.62f, 0.72f, 0.76f, 1}, sea[4] = {0.08f, 0.24f, 0.33f, 1};
+    if (mjvGeom* g = AddDecor(mjGEOM_BOX, below ? silver : sea, scn)) {
+      g->pos[0] = cam.pos[0];
+      g->pos[1] = cam.pos[1];
+      g->pos[2] = static_cast<float>(surface_z - 0.03);
+      g->size[0] = g->size[1] = static_cast<float>(reach);
+      g->size[2] = 0.01f;
+      g->emission = below ? 0.6f : 0.2f;
     }
     return;
   }
-  // orthographic: bands of the water's colour by depth behind the focus, a pixel line at the
-  // surface; plan views look down at a single band (the water at the glider's depth)
-  const double height = cam.frustum_top - cam.frustum_bottom;
-  const bool side = std::fabs(fwd[2]) < 0.5;
-  const double behind = BackdropDistance(focus_distance, zoom_distance, side);
-  const int bands = side ? 32 : 1;
-  for (int b = 0; b < bands; ++b) {
-    const double y0 = rect.bottom + rect.height * static_cast<double>(b) / bands,
-                 y1 = rect.bottom + rect.height * static_cast<double>(b + 1) / bands;
+  // a side view sees the surface edge-on: a bright line two pixels tall
+  if (std::fabs(fwd[2]) > 0.5) return;
+  const float silver[4] = {0.85f, 0.93f, 0.97f, 1};
+  if (mjvGeom* g = AddDecor(mjGEOM_BOX, silver, scn)) {
     double p[3];
-    PixelToWorld(cam, rect, rect.left + 0.5 * rect.width, 0.5 * (y0 + y1), behind, p);
-    const double z = side ? p[2] : cam.pos[2] + focus_distance * fwd[2];  // plan: the focus's
-    WaterLook look = WaterAt(have_surface ? surface_z - z : -z);
-    // emission plus the lights brighten it: aim a little darker
-    const float rgba[4] = {0.7f * look.rgb[0], 0.7f * look.rgb[1], 0.7f * look.rgb[2], 1};
-    mjvGeom* g = AddDecor(mjGEOM_BOX, rgba, scn);
-    if (!g) return;
+    PixelToWorld(cam, rect, rect.left + 0.5 * rect.width, rect.bottom, focus_distance, p);
     for (int i = 0; i < 3; ++i) g->pos[i] = static_cast<float>(p[i]);
+    g->pos[2] = static_cast<float>(surface_z);
     g->size[0] = static_cast<float>(0.6 * height * aspect + 1);
-    g->size[1] = static_cast<float>(0.5 * height / bands * 1.02);
+    g->size[1] = static_cast<float>(1.0 * height / std::max(1, rect.height));
     g->size[2] = 0.05f;
     Orient(right, up, fwd, g->mat);
   }
-  if (side && have_surface) {
-    const float silver[4] = {0.85f, 0.93f, 0.97f, 1};
-    if (mjvGeom* g = AddDecor(mjGEOM_BOX, silver, scn)) {
+}
+
+void FillWaterBackground(const mjvGLCamera& cam, const mjrRect& rect, double surface_z,
+                         double plan_depth) {
+  const bool have_surface = std::isfinite(surface_z);
+  auto depth_at = [&](double z) { return have_surface ? surface_z - z : -z; };
+  // one colour for a perspective or plan view, strips of the colour by depth for a side view
+  std::vector<std::pair<double, WaterLook>> rows;  // (y from -1 to 1, the water there)
+  const bool side = cam.orthographic && std::fabs(cam.forward[2]) < 0.5;
+  if (!side) {
+    const double d = cam.orthographic ? plan_depth : depth_at(cam.pos[2]);
+    rows = {{-1, WaterAt(d)}, {1, WaterAt(d)}};
+  } else {
+    constexpr int kStrips = 24;
+    for (int i = 0; i <= kStrips; ++i) {
+      const double y = rect.bottom + rect.height * static_cast<double>(i) / kStrips;
       double p[3];
-      PixelToWorld(cam, rect, rect.left + 0.5 * rect.width, rect.bottom, focus_distance, p);
-      for (int i = 0; i < 3; ++i) g->pos[i] = static_cast<float>(p[i]);
-      g->pos[2] = static_cast<float>(surface_z);
-      g->size[0] = static_cast<float>(0.6 * height * aspect + 1);
-      g->size[1] = static_cast<float>(1.0 * height / std::max(1, rect.height));  // 2 px tall
-      g->size[2] = 0.05f;
-      Orient(right, up, fwd, g->mat);
+      PixelToWorld(cam, rect, rect.left, y, 0, p);
+      rows.push_back({-1 + 2.0 * i / kStrips, WaterAt(depth_at(p[2]))});
+    }
+    // a sharp edge at the surface between the air and the water
+    if (have_surface) {
+      double px[2];
+      const double at[3] = {cam.pos[0], cam.pos[1], surface_z};
+      WorldToPixel(cam, rect, at, px);
+      const double y = -1 + 2 * (px[1] - rect.bottom) / std::max(1, rect.height);
+      if (y > -1 && y < 1) {
+        std::vector<std::pair<double, WaterLook>> split;
+        for (const auto& r : rows) {
+          if (r.first < y) split.push_back(r);
+        }
+        split.push_back({y, WaterAt(0)});
+        split.push_back({y, WaterAt(-1)});
+        for (const auto& r : rows) {
+          if (r.first > y) split.push_back(r);
+        }
+        rows = split;
+      }
     }
   }
+  // where nothing was drawn the depth buffer is still cleared (0: MuJoCo's far, reversed z): a
+  // quad forced to depth 0 passes MuJoCo's GEQUAL test there only
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  glViewport(rect.left, rect.bottom, rect.width, rect.height);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_FOG);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_STENCIL_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GEQUAL);
+  glDepthMask(GL_FALSE);
+  glDepthRange(0, 0);
+  glShadeModel(GL_SMOOTH);
+  glBegin(GL_QUAD_STRIP);
+  for (const auto& [y, look] : rows) {
+    glColor3fv(look.rgb);
+    glVertex3f(-1, static_cast<float>(y), 0);
+    glVertex3f(1, static_cast<float>(y), 0);
+  }
+  glEnd();
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPopAttrib();
 }
 
 }  // namespace glider::viewer

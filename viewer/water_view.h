@@ -1,7 +1,8 @@
 // The water in the views: its colour and visibility by depth (light blue-green at the surface,
-// dark blue from 200 m), as fog and a backdrop in the isometric view and as a band of water
-// colour by depth behind the xz view; the sea surface seen from below (silvery) or above.
-// All of it is decor in the mjvScene and GL fog state: the model and its physics are untouched.
+// dark blue from 200 m), as fog and the background in the isometric view and as the colour by
+// depth behind the xz view; the sea surface seen from below (silvery) or above. All of it is
+// decor in the mjvScene and GL state (fog, the background's fill): the model and its physics
+// are untouched.
 #ifndef GLIDER_VIEWER_WATER_VIEW_H_
 #define GLIDER_VIEWER_WATER_VIEW_H_
 
@@ -24,16 +25,18 @@ bool SurfaceHeight(const mjModel* m, const mjData* d, double* z);
 // sets it once from the model, so every view sets its own)
 void SetWaterFog(const WaterLook& look, bool on, mjvScene* scn);
 
-// decor for one view, after mjv_updateScene: a backdrop beyond the fog (perspective) or bands
-// of water colour by depth behind the focus (orthographic; the focus focus_distance ahead of
-// cam, the view zoomed out to zoom_distance), and the sea surface as a sheet (seen from below:
-// silvery) or, looked at edge-on, a bright line. surface_z: NaN for none.
+// the sea surface's decor for one view, after mjv_updateScene: a sheet under the surface
+// plane (seen from below: silvery; a plane is not drawn from its back) or, in a side view
+// (the camera's focus focus_distance ahead of it), a bright line two pixels tall. surface_z:
+// NaN for none (then nothing).
 void AddWaterDecor(const mjvGLCamera& cam, const mjrRect& rect, double focus_distance,
-                   double zoom_distance, double fovy_deg, double surface_z, mjvScene* scn);
+                   double surface_z, mjvScene* scn);
 
-// how far from an orthographic camera (its focus this far ahead) its backdrop lies, for a view
-// zoomed out to zoom_distance (the far plane must reach past it)
-double BackdropDistance(double focus, double zoom_distance, bool side);
+// after mjr_render: the pixels nothing was drawn on take the water's colour, exactly: the
+// camera's depth (perspective: the fog's colour, so fogged geoms melt into it), plan_depth
+// (plan views), or the depth at each height (side views, with the air above the surface)
+void FillWaterBackground(const mjvGLCamera& cam, const mjrRect& rect, double surface_z,
+                         double plan_depth);
 
 // a decor geom at the end of the scene (null when it is full), unlit-looking: emission
 mjvGeom* AddDecor(int type, const float rgba[4], mjvScene* scn);
