@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the viewer screenshots in docs/ (README shows them): the paper's cycle in all four
-# views and in each one alone, the top view zoomed out over the map, and the emulated Falcon on
-# the seabed. Needs a display; under a bare shell: xvfb-run -a bash scripts/viewer_screenshots.sh
+# views and in each one alone, the top view zoomed out over the map, a dive in the water and a
+# landing on the seabed, and the emulated Falcon on the seabed. Needs a display; under a bare
+# shell: xvfb-run -a bash scripts/viewer_screenshots.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -18,6 +19,11 @@ done
 echo "1 scroll 600 400 -60" > "$tmp/zoom.script"
 "$viewer" "$model" --frames 3 --view top --script "$tmp/zoom.script" \
   --screenshot "$tmp/viewer_map.png"
+# the ocean on screen: a dive in the water (the surface scene), a landing on the seabed
+"$viewer" models/scenes/slocum_paper_surface.xml "${common[@]}" \
+  --screenshot "$tmp/viewer_dive_water.png"
+"$viewer" models/scenes/slocum_paper_seafloor_flat.xml --schedule missions/paper_cycle.csv \
+  --depth0 20 --frames 60 --steps-per-frame 400 --screenshot "$tmp/viewer_seabed_landing.png"
 # palette PNGs keep docs/ small
 .venv/bin/python - "$tmp" docs <<'PY'
 import sys, pathlib

@@ -18,8 +18,9 @@ void AddGliderSymbol(const mjvGLCamera& cam, const double p[3], const double nos
   double from[3], to[3];
   for (int i = 0; i < 3; ++i) {
     const double d = n > 0.2 ? dir[i] / n : 0;
-    from[i] = p[i] - lift * f[i] - 0.4 * len * d;
-    to[i] = p[i] - lift * f[i] + 0.6 * len * d;
+    // ahead of the glider: the track and its marks behind it stay in sight
+    from[i] = p[i] - lift * f[i] + 0.2 * len * d;
+    to[i] = p[i] - lift * f[i] + 1.2 * len * d;
   }
   mjvGeom* g = AddDecor(n > 0.2 ? mjGEOM_ARROW : mjGEOM_SPHERE, kSymbolRgba, scn);
   if (!g) return;

@@ -1,5 +1,5 @@
 // The glider as a symbol that stays visible at any scale in the plan and side views: an arrow a
-// fixed number of pixels long at the glider, pointing where its nose points in the view's
+// fixed number of pixels long just ahead of the glider, pointing where its nose points in the view's
 // plane (heading in plan, pitch in the side view), drawn in front of the model.
 #ifndef GLIDER_VIEWER_GLIDER_SYMBOL_H_
 #define GLIDER_VIEWER_GLIDER_SYMBOL_H_

@@ -231,14 +231,15 @@ def test_click_on_a_navigation_mark_selects_it(tmp_path):
     near = np.abs(cols - col) < 4
     x, y = x0 + int(np.median(cols[near])), y0 + int(np.median(rows[near]))
     assert ((xy[:, :, 1] > 0.7) & (xy[:, :, 0] < 0.3)).sum() == 0
-    # the selected mark's state shows over the views' bottom-left corner
+    # the selected mark's state shows over the views' bottom-left corner: its white text (the
+    # xz view's pale sky above the surface is no text)
     corner = (slice(800 - 260, 800 - 40), slice(lay["ui_width"], lay["ui_width"] + 300))
-    bright_before = (before[corner].max(axis=2) > 0.6).sum()
+    bright_before = (before[corner].min(axis=2) > 0.9).sum()
 
     after, _, _ = viewer(tmp_path, *args, "--click", f"{x},{y}", name="after")
     xy = crop(after, lay["views"]["xy"])
     assert ((xy[:, :, 1] > 0.7) & (xy[:, :, 0] < 0.3)).sum() > 10  # the mark turned green
-    assert (after[corner].max(axis=2) > 0.6).sum() > bright_before + 300  # its state is shown
+    assert (after[corner].min(axis=2) > 0.9).sum() > bright_before + 300  # its state is shown
 
 
 def colour_share(img, rgb, tol=0.08):
