@@ -126,3 +126,26 @@ def test_a_northbound_run_in_the_xz_plane(tmp_path, plane, horizontal):
         assert spread_x > 2 * spread_y, (spread_x, spread_y)
     else:
         assert spread_x < 0.5 * spread_y, (spread_x, spread_y)
+
+
+def test_an_ocean_file_gives_the_arrows_and_a_bathymetry_the_contours(tmp_path):
+    pytest.importorskip("netCDF4")
+    from test_ocean import T0, write_bathymetry, write_current
+    current, bathy = tmp_path / "cmems.nc", tmp_path / "gebco.nc"
+    write_current(current, u=0.25, v=-0.1)
+    write_bathymetry(bathy, depth_at_origin=60)
+    img, lay, _ = viewer(tmp_path, "--ocean", f"{current},{bathy}", "--origin", "27,-90",
+                         "--start", T0, "--frames", "2", "--map", "none")
+    # the file's current, sampled at the arrows: east and a little south (window y is down)
+    arrows = np.array(lay["current_arrows_px"])
+    assert len(arrows) == 25
+    d = (arrows[:, 2:] - arrows[:, :2]).mean(axis=0)
+    assert d[1] / d[0] == pytest.approx(0.1 / 0.25, rel=0.05), d
+    # the seabed slopes 1 m per 100 m to the north: contours every round interval, drawn
+    assert lay["contour_step_m"] in (0.5, 1, 2, 5)
+    assert lay["contour_segments"] > 0
+    xy = crop(img, lay["views"]["xy"])
+    # contours run east-west: whole rows of the line's colour, yellow to magenta (red high,
+    # blue between the sand's and the symbol's)
+    line = (xy[:, :, 0] > 0.9) & (xy[:, :, 2] > 0.3) & (np.abs(xy[:, :, 1] - xy[:, :, 2]) > 0.05)
+    assert (line.mean(axis=1) > 0.5).sum() >= 1
