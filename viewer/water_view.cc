@@ -158,7 +158,8 @@ void FillWaterBackground(const mjvGLCamera& cam, const mjrRect& rect, double sur
   }
   // where nothing was drawn the depth buffer is still cleared (0: MuJoCo's far, reversed z): a
   // quad forced to depth 0 passes MuJoCo's GEQUAL test there only
-  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glPushAttrib(GL_ENABLE_BIT | GL_DEPTH_BUFFER_BIT | GL_VIEWPORT_BIT | GL_CURRENT_BIT |
+               GL_LIGHTING_BIT);
   glMatrixMode(GL_PROJECTION);
   glPushMatrix();
   glLoadIdentity();
