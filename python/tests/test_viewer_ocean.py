@@ -149,3 +149,14 @@ def test_an_ocean_file_gives_the_arrows_and_a_bathymetry_the_contours(tmp_path):
     # blue between the sand's and the symbol's)
     line = (xy[:, :, 0] > 0.9) & (xy[:, :, 2] > 0.3) & (np.abs(xy[:, :, 1] - xy[:, :, 2]) > 0.05)
     assert (line.mean(axis=1) > 0.5).sum() >= 1
+
+
+def test_the_panel_chooses_the_xz_plane(tmp_path):
+    from test_viewer import select_option
+    _, lay, _ = viewer(tmp_path, "--frames", "2", "--map", "none", name="panel")
+    assert lay["xz_plane"] == "along-track"  # the default
+    drag = "1 drag {} {} {} {}".format(*select_option(lay["ui"]["Simulation:XZ plane"], 2))
+    _, chosen, _ = viewer(tmp_path, "--frames", "4", "--map", "none", script=[drag],
+                          name="chosen")
+    assert chosen["xz_plane"] == "north"
+    assert chosen["xz_right_deg"] == 0
