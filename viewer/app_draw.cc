@@ -104,9 +104,8 @@ static void AddTopCurrent(const mjvGLCamera& gl, const mjrRect& rect, double mpp
   app->arrow_px.clear();
   for (const CurrentArrow& a : arrows) {
     if (per_mps * std::hypot(a.v_east, a.v_north) < 2 * mpp) continue;
-    const double dx = 0.5 * per_mps * a.v_east, dy = 0.5 * per_mps * a.v_north;
-    const double from[3] = {a.east - dx, a.north - dy, z}, to[3] = {a.east + dx, a.north + dy, z};
-    double p0[2], p1[2];
+    double from[3], to[3], p0[2], p1[2];
+    ArrowEnds(a, z, per_mps, from, to);
     WorldToPixel(gl, rect, from, p0);
     WorldToPixel(gl, rect, to, p1);
     app->arrow_px.push_back({p0[0], p0[1], p1[0], p1[1]});
@@ -179,13 +178,11 @@ void DrawViews(const mjrRect& area) {
     DrawScaleBar(rect, mpp, &app->con);
     app->ticks[v] = {};
     if (view == View::kSideXZ || view == View::kPlanXY) {
-      AxisFrame axes;
+      // the xz view: along its plane and depth down; the xy view: east and north
+      const bool side = view == View::kSideXZ;
       const double r = app->xz_right_deg * M_PI / 180;
-      const double side_right[3] = {std::sin(r), std::cos(r), 0}, east[3] = {1, 0, 0},
-                   up[3] = {0, 0, 1}, north[3] = {0, 1, 0};
-      std::copy(view == View::kSideXZ ? side_right : east, (view == View::kSideXZ ? side_right : east) + 3, axes.right);
-      std::copy(view == View::kSideXZ ? up : north, (view == View::kSideXZ ? up : north) + 3, axes.up);
-      axes.up_sign = view == View::kSideXZ ? -1 : 1;  // depth, down
+      const AxisFrame axes = side ? AxisFrame{{std::sin(r), std::cos(r), 0}, {0, 0, 1}, -1}
+                                  : AxisFrame{{1, 0, 0}, {0, 1, 0}, 1};
       app->ticks[v] = ComputeTicks(gl, rect, axes);
       DrawTicks(rect, app->ticks[v], &app->con);
     }

@@ -51,6 +51,13 @@ std::vector<CurrentArrow> CurrentGrid(CurrentField* field, const mjModel* m, con
   return out;
 }
 
+void ArrowEnds(const CurrentArrow& a, double z, double metres_per_mps, double from[3],
+               double to[3]) {
+  const double dx = 0.5 * metres_per_mps * a.v_east, dy = 0.5 * metres_per_mps * a.v_north;
+  from[0] = a.east - dx, from[1] = a.north - dy, from[2] = z;
+  to[0] = a.east + dx, to[1] = a.north + dy, to[2] = z;
+}
+
 void AddCurrentArrows(const std::vector<CurrentArrow>& arrows, double z, double metres_per_mps,
                       double width_m, mjvScene* scn) {
   const float rgba[4] = {0.3f, 0.95f, 1.0f, 1};
@@ -59,9 +66,8 @@ void AddCurrentArrows(const std::vector<CurrentArrow>& arrows, double z, double 
     if (len < 0.5 * width_m) continue;  // still water: no arrow
     mjvGeom* g = AddDecor(mjGEOM_ARROW, rgba, scn);
     if (!g) return;
-    // centred on its grid point
-    const double dx = 0.5 * metres_per_mps * a.v_east, dy = 0.5 * metres_per_mps * a.v_north;
-    const mjtNum from[3] = {a.east - dx, a.north - dy, z}, to[3] = {a.east + dx, a.north + dy, z};
+    double from[3], to[3];
+    ArrowEnds(a, z, metres_per_mps, from, to);
     mjv_connector(g, mjGEOM_ARROW, width_m, from, to);
   }
 }

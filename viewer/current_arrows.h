@@ -41,7 +41,11 @@ std::vector<CurrentArrow> CurrentGrid(CurrentField* field, const mjModel* m, con
                                       double east, double north, double depth, double spacing_m,
                                       int n);
 
-// draws them as decor arrows at height z, metres_per_mps long per m/s
+// an arrow's ends at height z, centred on its grid point, metres_per_mps long per m/s
+void ArrowEnds(const CurrentArrow& a, double z, double metres_per_mps, double from[3],
+               double to[3]);
+
+// draws them as decor arrows at height z, metres_per_mps long per m/s (none for still water)
 void AddCurrentArrows(const std::vector<CurrentArrow>& arrows, double z, double metres_per_mps,
                       double width_m, mjvScene* scn);
 

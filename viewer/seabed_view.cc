@@ -92,8 +92,8 @@ void SeabedView::AddProfile(const mjModel* m, const mjData* d, const mjvGLCamera
     g->pos[0] = static_cast<float>(p[0]);
     g->pos[1] = static_cast<float>(p[1]);
     g->pos[2] = static_cast<float>(bottom[2] + half_h);
-    const double right[3] = {cam.forward[1] * cam.up[2] - cam.forward[2] * cam.up[1],
-                             cam.forward[2] * cam.up[0] - cam.forward[0] * cam.up[2], 0};
+    double right[3];
+    CameraRight(cam, right);
     g->size[0] = static_cast<float>(0.5 * col_px * mpp * 1.05);
     g->size[1] = 0.05f;
     g->size[2] = static_cast<float>(half_h);

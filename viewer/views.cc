@@ -76,14 +76,18 @@ double MetresPerPixel(const mjvGLCamera& cam, double distance, int rect_height) 
   return height / std::max(1, rect_height);
 }
 
-namespace {
-// the camera's right axis (forward x up), and the view's half width in metres
-void Frame(const mjvGLCamera& cam, const mjrRect& rect, double right[3], double* half_width) {
+void CameraRight(const mjvGLCamera& cam, double right[3]) {
   const float* f = cam.forward;
   const float* u = cam.up;
   right[0] = f[1] * u[2] - f[2] * u[1];
   right[1] = f[2] * u[0] - f[0] * u[2];
   right[2] = f[0] * u[1] - f[1] * u[0];
+}
+
+namespace {
+// the camera's right axis, and the view's half width in metres
+void Frame(const mjvGLCamera& cam, const mjrRect& rect, double right[3], double* half_width) {
+  CameraRight(cam, right);
   // as mjr_render sizes the frustum to the viewport's aspect
   *half_width = cam.frustum_width ? cam.frustum_width
                                   : 0.5 * rect.width / std::max(1, rect.height) *

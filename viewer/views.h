@@ -31,6 +31,9 @@ mjrRect ViewRect(View v, bool all, const mjrRect& area);
 // metres per pixel at the tracked point of a view rendered with cam into a rect this tall
 double MetresPerPixel(const mjvGLCamera& cam, double distance, int rect_height);
 
+// the camera's right axis, forward x up
+void CameraRight(const mjvGLCamera& cam, double right[3]);
+
 // orthographic views: a world point's window pixel (x right, y up, continuous) in rect, and the
 // world point at a pixel on the plane through the camera's focus (distance ahead of it)
 void WorldToPixel(const mjvGLCamera& cam, const mjrRect& rect, const double p[3], double px[2]);

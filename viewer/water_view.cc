@@ -25,13 +25,6 @@ void Orient(const double x[3], const double y[3], const double z[3], float mat[9
     mat[3 * i + 2] = static_cast<float>(z[i]);
   }
 }
-
-void Right(const mjvGLCamera& cam, double r[3]) {
-  const float *f = cam.forward, *u = cam.up;
-  r[0] = f[1] * u[2] - f[2] * u[1];
-  r[1] = f[2] * u[0] - f[0] * u[2];
-  r[2] = f[0] * u[1] - f[1] * u[0];
-}
 }  // namespace
 
 WaterLook WaterAt(double depth_m) {
@@ -84,7 +77,7 @@ void AddWaterDecor(const mjvGLCamera& cam, const mjrRect& rect, double focus_dis
   if (!std::isfinite(surface_z)) return;
   double right[3], up[3] = {cam.up[0], cam.up[1], cam.up[2]},
                    fwd[3] = {cam.forward[0], cam.forward[1], cam.forward[2]};
-  Right(cam, right);
+  CameraRight(cam, right);
   const double height = cam.frustum_top - cam.frustum_bottom;
   const double aspect = static_cast<double>(rect.width) / std::max(1, rect.height);
   if (!cam.orthographic) {
