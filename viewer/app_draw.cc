@@ -157,6 +157,7 @@ void DrawViews(const mjrRect& area) {
     const double cam_depth = std::isfinite(surface_z) ? surface_z - gl.pos[2] : -gl.pos[2];
     SetWaterFog(WaterAt(cam_depth), iso, &app->scn);
     AddWaterDecor(gl, rect, focus, surface_z, &app->scn);
+    LetLightThroughSurface(m, &app->scn);
     if (view == View::kSideXZ) app->seabed->AddProfile(m, d, gl, rect, focus, &app->scn);
     // the plan views' lines lie between the camera and the glider: nothing hides them
     const double over = glider[2] + 0.5 * focus;

@@ -50,6 +50,15 @@ bool SurfaceHeight(const mjModel* m, const mjData* d, double* z) {
   return true;
 }
 
+void LetLightThroughSurface(const mjModel* m, mjvScene* scn) {
+  const int id = mj_name2id(m, mjOBJ_GEOM, "sea_surface");
+  if (id < 0) return;
+  for (int i = 0; i < scn->ngeom; ++i) {
+    mjvGeom& g = scn->geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid == id) g.castshadow = 0;
+  }
+}
+
 void SetWaterFog(const WaterLook& look, bool on, mjvScene* scn) {
   scn->flags[mjRND_FOG] = on;
   if (!on) return;
@@ -81,7 +90,8 @@ void AddWaterDecor(const mjvGLCamera& cam, const mjrRect& rect, double focus_dis
   const double height = cam.frustum_top - cam.frustum_bottom;
   const double aspect = static_cast<double>(rect.width) / std::max(1, rect.height);
   if (!cam.orthographic) {
-    // the surface as an opaque sheet just under the plane (a plane is not drawn from below):
+    // the surface as an opaque sheet just under the plane (MuJoCo draws a plane's back at a
+    // third of its alpha: nearly nothing):
     // silvery from underneath, the sea's blue from above; out to where the fog hides it
     const bool below = cam.pos[2] < surface_z;
     const double reach = 2 * WaterAt(below ? surface_z - cam.pos[2] : 0).visibility_m;

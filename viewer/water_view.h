@@ -21,12 +21,16 @@ WaterLook WaterAt(double depth_m);
 // the scene's sea surface height, if it has a `sea_surface` geom
 bool SurfaceHeight(const mjModel* m, const mjData* d, double* z);
 
+// the sea surface plane lets the sunlight through: it casts no shadow in this scene (decor
+// casts none anyway); the model keeps its geom as it is
+void LetLightThroughSurface(const mjModel* m, mjvScene* scn);
+
 // the fog of the water around the camera for the next mjr_render (GL state: mjr_makeContext
 // sets it once from the model, so every view sets its own)
 void SetWaterFog(const WaterLook& look, bool on, mjvScene* scn);
 
 // the sea surface's decor for one view, after mjv_updateScene: a sheet under the surface
-// plane (seen from below: silvery; a plane is not drawn from its back) or, in a side view
+// plane (seen from below: silvery; MuJoCo draws a plane's back nearly transparent) or, in a side view
 // (the camera's focus focus_distance ahead of it), a bright line two pixels tall. surface_z:
 // NaN for none (then nothing).
 void AddWaterDecor(const mjvGLCamera& cam, const mjrRect& rect, double focus_distance,
