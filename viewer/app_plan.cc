@@ -299,7 +299,7 @@ void AddPlanGeoms(View view, double px, mjvScene* scn) {
   if (!f) return;
   // what the glider believes: its dead-reckoned track, its fixes and the current it estimated
   const float belief[4] = {0.2f, 0.55f, 1, 0.9f}, fix_rgba[4] = {1, 1, 1, 1},
-              dac_rgba[4] = {0.1f, 0.95f, 0.95f, 1};
+              dac_rgba[4] = {1, 0.55f, 0.1f, 1};  // belief: not the true current's cyan
   Path(scn, s.belief_track(), 1.2 * px, belief, !top);
   for (const gm::MissionEvent& e : f->events()) {
     if (e.event.kind != "gps_fix") continue;

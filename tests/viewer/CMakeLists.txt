@@ -10,3 +10,5 @@ glider_test(mission_plan_test glider_viewer_lib)
 # the pilot's fixes: plot axes and labels, figures that fit, key steps per glider, round-off,
 # device names (no window needed)
 glider_test(viewer_pilot_test glider_viewer_lib)
+# the ocean on screen: ticks, contours, the water's colour, the orthographic mapping (no window)
+glider_test(ocean_view_test glider_viewer_lib)
