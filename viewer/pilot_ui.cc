@@ -67,20 +67,16 @@ bool HasOptions(const mjuiItem& it) {
   return it.type == mjITEM_SELECT || it.type == mjITEM_RADIO || it.type == mjITEM_STATIC;
 }
 
-// the water acting, "acting: 0.120 m/s  0 / 90 deg" (V_c, alpha_c / beta_c)
-std::string CurrentText(const sim::CurrentSetPoint& c) {
-  char buf[80];
-  std::snprintf(buf, sizeof(buf), "acting: %.3f m/s  %.0f / %.0f deg", SnapZero(c.mps, 1),
+// who sets the target, then the water acting: "schedule: 0.120 m/s 180 / 0 deg" (V_c,
+// alpha_c / beta_c); one line, so that the panel's sections fit a 1280x800 window
+std::string CurrentText(const sim::CurrentSetPoint& c, CurrentReadout::Source s) {
+  const char* who = s == CurrentReadout::Source::kSchedule    ? "schedule"
+                    : s == CurrentReadout::Source::kOceanFile ? "file+sliders"
+                                                              : "sliders";
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "%s: %.3f m/s %.0f / %.0f deg", who, SnapZero(c.mps, 1),
                 SnapZero(c.alpha_deg, 360), SnapZero(c.beta_deg, 360));
   return buf;
-}
-
-const char* SourceText(CurrentReadout::Source s) {
-  switch (s) {
-    case CurrentReadout::Source::kSchedule: return "set by the schedule (locked)";
-    case CurrentReadout::Source::kOceanFile: return "ocean file + sliders";
-    default: return "set by the sliders";
-  }
 }
 
 }  // namespace
@@ -121,7 +117,7 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
 
   // the automatic mode: waypoints clicked on the map, the yo and surfacings, then fly
   plan_sect_ = AddSection(ui, "Plan",
-      {Def(mjITEM_RADIO, "Map click", 1, &values_.plan_click, "Off\nWaypoint\nStart"),
+      {Def(mjITEM_RADIO, "Map click", 1, &values_.plan_click, "Off\nRoute\nStart"),
        Def(mjITEM_SLIDERNUM, "Dive to (m)", 1, &plan->dive_depth_m, "5 1000"),
        Def(mjITEM_SLIDERNUM, "Climb to (m)", 1, &plan->climb_depth_m, "0 100"),
        Def(mjITEM_SLIDERNUM, "Altitude (m)", 1, &plan->dive_altitude_m, "0 100"),
@@ -169,12 +165,12 @@ void PilotUi::Build(const mjModel* m, mjData* d, const sim::GliderModel& g,
                   Range(-180, 180, 360)),
               Def(mjITEM_SLIDERNUM, "beta_c (deg)", 1, &values_.current[2],
                   Range(-180, 180, 360)),
-              Def(mjITEM_STATIC, "", 1, nullptr, "-\n-")});
+              Def(mjITEM_STATIC, "", 1, nullptr, "-")});
   current_source_ = CurrentReadout::Source::kPanel;
   shown_target_ = {values_.current[0], values_.current[1], values_.current[2]};
 
   // before the plots: the device's state stays on screen with every plot listed
-  input_sect_ = AddSection(ui, "Input", {Def(mjITEM_STATIC, "", 1, nullptr, "-\n-"),
+  input_sect_ = AddSection(ui, "Input", {Def(mjITEM_STATIC, "", 1, nullptr, "-"),
                            Def(mjITEM_CHECKINT, "Force feedback", 1, &values_.feedback, "")});
 
   std::vector<mjuiDef> plots;
@@ -325,11 +321,15 @@ void PilotUi::Refresh(const mjuiState* state, mjrContext* con, const std::string
     for (int k = 0; k < 3; ++k) ui_->sect[current_sect_].item[k].state = enabled;
     current_changed = true;
   }
-  current_changed |= SetLine(current_sect_, 3, 0, CurrentText(current.acting), con);
-  current_changed |= SetLine(current_sect_, 3, 1, SourceText(current.source), con);
+  current_changed |= SetLine(current_sect_, 3, 0, CurrentText(current.acting, current.source),
+                             con);
   if (current_changed) mjui_update(current_sect_, -1, ui_.get(), state, con);
-  bool device_changed = SetLine(input_sect_, 0, 0, "device: " + device_name, con);
-  device_changed |= SetLine(input_sect_, 0, 1, device_state, con);
+  // the device and its state on one line (the status line over the views has all of it)
+  const bool device_changed =
+      SetLine(input_sect_, 0, 0,
+              device_state.empty() || device_state == device_name ? device_name
+                                                                   : device_name + ": " + device_state,
+              con);
   if (device_changed) mjui_update(input_sect_, 0, ui_.get(), state, con);
 }
 

@@ -33,7 +33,7 @@ struct PanelValues {
   int feedback = 0;            // force feedback on the device
   int manual = 0;              // a mission: 0 the flight software flies, 1 the pilot
   int plan_click = 0;          // the automatic mode: a click on the map 0 does nothing,
-                               // 1 adds a waypoint (or takes one), 2 sets the start
+                               // 1 (Route) adds a waypoint (or takes one), 2 sets the start
 };
 
 // what the Current section shows besides its target sliders: the water acting on the glider now

@@ -74,7 +74,9 @@ def test_heading_through_north_is_one_continuous_curve(tmp_path):
 
 @needs_display
 def test_every_plot_has_plain_tick_labels_and_room_to_read(tmp_path):
-    _, lay, _ = viewer(tmp_path, "--frames", "2", "--height", "1000", name="layout")
+    # the panel scrolled to its end: every Plot checkbox is on screen to be clicked
+    _, lay, _ = viewer(tmp_path, "--frames", "2", "--height", "1000", script=[SCROLL_DOWN],
+                       name="layout")
     names = ["roll", "heading", "speed", "alpha", "beta", "m_b", "bladder", "mass position",
              "gamma", "rudder"]
     menu = ["depth", "pitch"] + names
@@ -84,7 +86,8 @@ def test_every_plot_has_plain_tick_labels_and_room_to_read(tmp_path):
                                    names[8:] + ["depth", "pitch"]]):
         selected = [n for n in menu if (n in ("depth", "pitch")) != (n in toggled)]
         _, shown, _ = viewer(tmp_path, "--schedule", CYCLE, "--height", "1000", "--frames", "40",
-                             "--steps-per-frame", "400", script=clicks_on(lay, toggled),
+                             "--steps-per-frame", "400",
+                             script=[SCROLL_DOWN] + clicks_on(lay, toggled),
                              name=f"run{run}")
         got = [p["name"] for p in shown["plots"]]
         assert got == selected[:len(got)] and shown["plots_left_out"] == selected[len(got):]
@@ -117,8 +120,8 @@ def test_every_section_of_the_panel_is_on_the_default_window(tmp_path):
     _, lay, _ = viewer(tmp_path, "--frames", "2", name="layout")
     assert lay["window"] == [1280, 800]
     sections = [k for k in lay["ui"] if k.startswith("section:")]
-    assert sections == ["section:" + s for s in ("Simulation", "Model", "Controls", "Current",
-                                                 "Input", "Plot")]
+    assert sections == ["section:" + s for s in ("Simulation", "Plan", "Model", "Controls",
+                                                 "Current", "Input", "Plot")]
     for k in sections:
         x, y, w, h = lay["ui"][k]
         assert 0 <= y and y + h <= 800, k
