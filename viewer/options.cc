@@ -83,6 +83,10 @@ Esc quit. Mouse: the panels' sliders and buttons; a click on a section title fol
 a navigation mark shows the state recorded there; the wheel zooms the view under the pointer;
 the right button held over the views is a stick: drag up/down moves the battery forward/aft,
 left/right rolls it, as long as it is held.
+The automatic mode: the panel's Plan section, Map click at Route: a click on the top view's map
+adds a waypoint, a drag moves one, Delete removes the one clicked, [ and ] reorder it; at Start a
+click sets the start; Fly plan, Save plan and Load plan (--plan FILE). F zooms the top view out
+to the whole route.
 )";
 }
 
