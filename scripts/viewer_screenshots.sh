@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the viewer screenshots in docs/ (README shows them): the paper's cycle in all four
-# views and in each one alone, the top view zoomed out over the map, a dive in the water and a
-# landing on the seabed, and the emulated Falcon on the seabed. Needs a display; under a bare
-# shell: xvfb-run -a bash scripts/viewer_screenshots.sh
+# views and in each one alone, the top view zoomed out over the map, a dive in the water, a
+# landing on the seabed, the automatic mode, and the emulated Falcon on the seabed. Needs a
+# display; under a bare shell: xvfb-run -a bash scripts/viewer_screenshots.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -24,6 +24,12 @@ echo "1 scroll 600 400 -60" > "$tmp/zoom.script"
   --screenshot "$tmp/viewer_dive_water.png"
 "$viewer" models/scenes/slocum_paper_seafloor_flat.xml --schedule missions/paper_cycle.csv \
   --depth0 20 --frames 60 --steps-per-frame 400 --screenshot "$tmp/viewer_seabed_landing.png"
+# the automatic mode: a mission flown in a cross current, its route, believed track, fixes and
+# estimated currents on the map (key 2: the top view alone; F: zoomed out to the whole route)
+printf '2 key 2\n3 key F\n' > "$tmp/auto.script"
+"$viewer" models/scenes/slocum_calibrated_surface.xml --mission missions/cross_current_legs.toml \
+  --current 0.15,0,90 --dt 0.25 --frames 303 --steps-per-frame 300 --script "$tmp/auto.script" \
+  --screenshot "$tmp/viewer_automatic_mode.png"
 # palette PNGs keep docs/ small
 .venv/bin/python - "$tmp" docs <<'PY'
 import sys, pathlib

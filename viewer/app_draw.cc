@@ -202,8 +202,8 @@ void DrawViews(const mjrRect& area) {
         std::snprintf(legend + std::strlen(legend), sizeof(legend) - std::strlen(legend),
                       "\ndepth contours every %s", FormatDistance(app->seabed->contour_step()).c_str());
       }
-      // under the view's name (the bottom right is the status line's in the single view)
-      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, {rect.left, rect.bottom, rect.width, rect.height - 24},
+      // over the scale bar (the bottom right is the status line's, the top right the inset's)
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, {rect.left, rect.bottom + 30, rect.width, 60},
                   legend, nullptr, &app->con);
     }
     if (view == View::kTop && app->inset && !app->inset->empty() && app->have_origin &&

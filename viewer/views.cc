@@ -22,7 +22,7 @@ std::string ViewName(View v, XzPlane plane, double right_deg) {
       if (plane == XzPlane::kEast) return "xz plane (east right, depth down)";
       if (plane == XzPlane::kNorth) return "xz plane (north right, depth down)";
       char name[80];
-      std::snprintf(name, sizeof(name), "xz plane (along-track, %03.0f deg right, depth down)",
+      std::snprintf(name, sizeof(name), "xz plane (track, %03.0f deg right, depth down)",
                     std::fmod(std::fmod(right_deg, 360) + 360, 360));
       return name;
     }

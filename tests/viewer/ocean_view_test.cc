@@ -121,7 +121,7 @@ TEST(Views, PixelAndWorldRoundTripInAnOrthographicView) {
 TEST(Views, TheXzPlaneIsNamedAndTurnedByItsRightwardDirection) {
   EXPECT_EQ(ViewName(View::kSideXZ, XzPlane::kNorth), "xz plane (north right, depth down)");
   EXPECT_EQ(ViewName(View::kSideXZ, XzPlane::kAlongTrack, -90),
-            "xz plane (along-track, 270 deg right, depth down)");
+            "xz plane (track, 270 deg right, depth down)");
   mjvCamera cam;
   SetupCamera(View::kSideXZ, 1, &cam, 0);  // north to the right: looking west
   EXPECT_DOUBLE_EQ(cam.azimuth, 180);
