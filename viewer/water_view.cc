@@ -51,12 +51,16 @@ bool SurfaceHeight(const mjModel* m, const mjData* d, double* z) {
 }
 
 void LetLightThroughSurface(const mjModel* m, mjvScene* scn) {
+#if mjVERSION_HEADER >= 4000000
   const int id = mj_name2id(m, mjOBJ_GEOM, "sea_surface");
   if (id < 0) return;
   for (int i = 0; i < scn->ngeom; ++i) {
     mjvGeom& g = scn->geoms[i];
     if (g.objtype == mjOBJ_GEOM && g.objid == id) g.castshadow = 0;
   }
+#else  // MuJoCo 3's scene geoms have no shadow switch: the surface's shadow stays
+  (void)m, (void)scn;
+#endif
 }
 
 void SetWaterFog(const WaterLook& look, bool on, mjvScene* scn) {

@@ -22,7 +22,8 @@ WaterLook WaterAt(double depth_m);
 bool SurfaceHeight(const mjModel* m, const mjData* d, double* z);
 
 // the sea surface plane lets the sunlight through: it casts no shadow in this scene (decor
-// casts none anyway); the model keeps its geom as it is
+// casts none anyway); the model keeps its geom as it is. MuJoCo 4 only (3.x has no per-geom
+// switch)
 void LetLightThroughSurface(const mjModel* m, mjvScene* scn);
 
 // the fog of the water around the camera for the next mjr_render (GL state: mjr_makeContext
